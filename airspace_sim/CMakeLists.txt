@@ -1,0 +1,41 @@
+# airspace_sim: the simulation core (no DDS), the in-process runner and,
+# for the distributed runtime, the airspace_sim process.
+add_library(atc_airspace STATIC
+  detection/conflict_probe.cc
+  detection/separation.cc
+  episode/episode.cc
+  episode/simulation_result.cc
+  geo/isa.cc
+  geo/local_projection.cc
+  observation/observation.cc
+  policy/baseline_policies.cc
+  policy/policy.cc
+  results/run_outputs.cc
+  reward/reward.cc
+  routes/route_network.cc
+  scenario/bluesky_scn.cc
+  scenario/density.cc
+  scenario/overrides.cc
+  scenario/scenario_error.cc
+  scenario/scenario_file.cc
+  scenario/spawn_schedule.cc
+  scenario/validate.cc
+  sector/sector.cc
+  stats/summary_stats.cc
+  surveillance/surveillance_model.cc
+  surveillance/traffic_picture.cc
+  traffic/kinematics.cc
+  traffic/performance.cc
+  util/atomic_file.cc
+  util/progress_bar.cc
+  world/world.cc
+)
+target_link_libraries(atc_airspace
+  PUBLIC atc_root_include Eigen3::Eigen Boost::headers
+  PRIVATE atc_warnings yaml-cpp nlohmann_json::nlohmann_json)
+
+add_executable(atc_run runner/main.cc)
+target_link_libraries(atc_run PRIVATE atc_airspace atc_doda CLI11::CLI11 Threads::Threads atc_warnings)
+
+add_executable(atc_core_bench bench/core_bench.cc)
+target_link_libraries(atc_core_bench PRIVATE atc_airspace atc_warnings)

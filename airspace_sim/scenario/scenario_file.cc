@@ -1,0 +1,297 @@
+#include "airspace_sim/scenario/scenario_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "airspace_sim/scenario/bluesky_scn.h"
+#include "airspace_sim/scenario/density.h"
+#include "airspace_sim/scenario/scenario_error.h"
+#include "airspace_sim/scenario/validate.h"
+
+namespace atc {
+namespace {
+
+/// Walks the YAML tree, remembering where each field was so that semantic
+/// errors found later can point at a line.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  void error(const YAML::Node& at, const std::string& field, const std::string& message) {
+    const YAML::Mark m = at.Mark();
+    diagnostics_.push_back({source_, m.line >= 0 ? m.line + 1 : 0,
+                            m.column >= 0 ? m.column + 1 : 0, field, message});
+  }
+  void error_at(const YAML::Mark& m, const std::string& field, const std::string& message) {
+    diagnostics_.push_back({source_, m.line + 1, m.column + 1, field, message});
+  }
+
+  /// `node` must be a map whose keys are all in `allowed`.
+  bool expect_map(const YAML::Node& node, const std::string& field,
+                  const std::set<std::string>& allowed) {
+    if (!node.IsMap()) {
+      error(node, field, "expected a mapping of fields");
+      return false;
+    }
+    remember(field, node);
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.contains(key)) {
+        std::string known;
+        for (const std::string& a : allowed) known += (known.empty() ? "" : ", ") + a;
+        error(kv.first, join(field, key), "unknown field (known: " + known + ")");
+      } else {
+        remember(join(field, key), kv.second);
+      }
+    }
+    return true;
+  }
+
+  void read(const YAML::Node& map, const std::string& field, const char* key, double& out,
+            bool required = false) {
+    const YAML::Node n = map[key];
+    const std::string path = join(field, key);
+    if (!n) {
+      if (required) error(map, path, "missing (required)");
+      return;
+    }
+    if (!n.IsScalar()) {
+      error(n, path, "expected a number");
+      return;
+    }
+    const std::string text = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
+      error(n, path, "expected a finite number, got '" + text + "'");
+      return;
+    }
+    out = v;
+  }
+
+  void read(const YAML::Node& map, const std::string& field, const char* key, int& out,
+            bool required = false) {
+    double v = out;
+    const std::size_t before = diagnostics_.size();
+    read(map, field, key, v, required);
+    if (diagnostics_.size() != before || !map[key]) return;
+    if (v != std::floor(v) || std::abs(v) > 1e9) {
+      error(map[key], join(field, key), "expected a whole number, got '" + map[key].Scalar() + "'");
+      return;
+    }
+    out = static_cast<int>(v);
+  }
+
+  void read(const YAML::Node& map, const std::string& field, const char* key, std::string& out,
+            bool required = false) {
+    const YAML::Node n = map[key];
+    const std::string path = join(field, key);
+    if (!n) {
+      if (required) error(map, path, "missing (required)");
+      return;
+    }
+    if (!n.IsScalar()) {
+      error(n, path, "expected text");
+      return;
+    }
+    out = n.Scalar();
+  }
+
+  void read_point(const YAML::Node& map, const std::string& field, const char* key, LatLon& out,
+                  bool required) {
+    const YAML::Node n = map[key];
+    const std::string path = join(field, key);
+    if (!n) {
+      if (required) error(map, path, "missing (required): {lat_deg: ..., lon_deg: ...}");
+      return;
+    }
+    if (!expect_map(n, path, {"lat_deg", "lon_deg"})) return;
+    read(n, path, "lat_deg", out.lat_deg, true);
+    read(n, path, "lon_deg", out.lon_deg, true);
+  }
+
+  /// The mark of the longest recorded prefix of `field`.
+  void attach_location(Diagnostic& d) const {
+    std::string f = d.field;
+    while (true) {
+      auto it = marks_.find(f);
+      if (it != marks_.end()) {
+        d.line = it->second.line + 1;
+        d.column = it->second.column + 1;
+        return;
+      }
+      const auto cut = f.find_last_of(".[");
+      if (cut == std::string::npos) return;
+      f.erase(cut);
+    }
+  }
+
+  static std::string join(const std::string& field, const std::string& key) {
+    return field.empty() ? key : field + "." + key;
+  }
+  void remember(const std::string& field, const YAML::Node& n) {
+    if (n.Mark().line >= 0) marks_[field] = n.Mark();
+  }
+
+  const std::string& source() const { return source_; }
+  std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
+
+ private:
+  std::string source_;
+  std::vector<Diagnostic> diagnostics_;
+  std::map<std::string, YAML::Mark> marks_;
+};
+
+Scenario from_yaml(const YAML::Node& root, Reader& r) {
+  Scenario s;
+  s.source = r.source();
+  if (!r.expect_map(root, "", {"name", "description", "routes", "centre", "aircraft", "traffic",
+                               "timing", "separation"})) {
+    return s;
+  }
+  r.read(root, "", "name", s.name, true);
+  r.read(root, "", "description", s.description);
+
+  const YAML::Node routes = root["routes"];
+  if (!routes) {
+    r.error(root, "routes", "missing (required): a list of routes with name, start and exit");
+  } else if (!routes.IsSequence()) {
+    r.error(routes, "routes", "expected a list of routes");
+  } else {
+    for (std::size_t i = 0; i < routes.size(); ++i) {
+      const std::string field = "routes[" + std::to_string(i) + "]";
+      RouteSpec route;
+      if (r.expect_map(routes[i], field, {"name", "start", "exit"})) {
+        r.read(routes[i], field, "name", route.name, true);
+        r.read_point(routes[i], field, "start", route.start, true);
+        r.read_point(routes[i], field, "exit", route.exit, true);
+      }
+      s.routes.push_back(route);
+    }
+  }
+  if (root["centre"]) {
+    LatLon c;
+    r.read_point(root, "", "centre", c, true);
+    s.centre = c;
+  }
+  if (const YAML::Node a = root["aircraft"];
+      a && r.expect_map(a, "aircraft", {"type", "altitude_ft", "initial_cas_kts", "min_cas_kts",
+                                        "max_cas_kts", "accel_mps2"})) {
+    r.read(a, "aircraft", "type", s.aircraft.type);
+    r.read(a, "aircraft", "altitude_ft", s.aircraft.altitude_ft);
+    r.read(a, "aircraft", "initial_cas_kts", s.aircraft.initial_cas_kts);
+    r.read(a, "aircraft", "min_cas_kts", s.aircraft.min_cas_kts);
+    r.read(a, "aircraft", "max_cas_kts", s.aircraft.max_cas_kts);
+    r.read(a, "aircraft", "accel_mps2", s.aircraft.accel_mps2);
+  }
+  if (const YAML::Node t = root["traffic"];
+      t && r.expect_map(t, "traffic", {"total_aircraft", "density", "interarrival"})) {
+    r.read(t, "traffic", "total_aircraft", s.traffic.total_aircraft);
+    r.read(t, "traffic", "density", s.traffic.density);
+    const YAML::Node ia = t["interarrival"];
+    if (s.traffic.density == "custom") {
+      if (!ia) {
+        r.error(t, "traffic.interarrival", "missing: density 'custom' needs {min_s: ..., max_s: ...}");
+      } else if (r.expect_map(ia, "traffic.interarrival", {"min_s", "max_s"})) {
+        r.read(ia, "traffic.interarrival", "min_s", s.traffic.interarrival.min_s, true);
+        r.read(ia, "traffic.interarrival", "max_s", s.traffic.interarrival.max_s, true);
+      }
+    } else if (auto preset = density_preset(s.traffic.density)) {
+      s.traffic.interarrival = *preset;
+      if (ia) r.error(ia, "traffic.interarrival", "only allowed with density: custom");
+    } else {
+      r.error(t["density"], "traffic.density",
+              "unknown density '" + s.traffic.density + "' (known: default, high, low, custom)");
+    }
+  }
+  if (const YAML::Node tm = root["timing"];
+      tm && r.expect_map(tm, "timing", {"decision_interval_s", "integration_step_s"})) {
+    r.read(tm, "timing", "decision_interval_s", s.timing.decision_interval_s);
+    r.read(tm, "timing", "integration_step_s", s.timing.integration_step_s);
+  }
+  if (const YAML::Node sp = root["separation"];
+      sp && r.expect_map(sp, "separation", {"los_nm", "exit_nm", "lookahead_s"})) {
+    r.read(sp, "separation", "los_nm", s.separation.los_nm);
+    r.read(sp, "separation", "exit_nm", s.separation.exit_nm);
+    r.read(sp, "separation", "lookahead_s", s.separation.lookahead_s);
+  }
+  return s;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario_yaml(std::string_view text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError({{source, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax: " + e.msg}});
+  }
+  Reader reader(source);
+  if (!root || root.IsNull()) {
+    throw ScenarioError({{source, 0, 0, "", "the file is empty"}});
+  }
+  Scenario s = from_yaml(root, reader);
+  if (reader.diagnostics().empty()) {
+    for (Diagnostic d : check_scenario(s)) {
+      d.file = source;
+      reader.attach_location(d);
+      reader.diagnostics().push_back(d);
+    }
+  }
+  if (!reader.diagnostics().empty()) throw ScenarioError(reader.diagnostics());
+  return s;
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError({{path, 0, 0, "", "cannot open the file"}});
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw ScenarioError({{path, 0, 0, "", "cannot read the file"}});
+  return parse_scenario_yaml(buffer.str(), path);
+}
+
+std::string scenario_directory() {
+  return std::string(ATC_SOURCE_DIR) + "/airspace_sim/scenarios";
+}
+
+Scenario load_scenario(const std::string& name_or_path) {
+  namespace fs = std::filesystem;
+  std::string key = lower(name_or_path);
+  if (key.size() == 1 && key[0] >= 'a' && key[0] <= 'z') key = "case_" + key;
+  const fs::path shipped = fs::path(scenario_directory()) / (key + ".yaml");
+  if (key.rfind("case_", 0) == 0 && fs::exists(shipped)) return load_scenario_file(shipped.string());
+  if (fs::exists(name_or_path)) {
+    if (fs::path(name_or_path).extension() == ".scn") return import_bluesky_scn_file(name_or_path);
+    return load_scenario_file(name_or_path);
+  }
+  std::string known;
+  if (fs::is_directory(scenario_directory())) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(scenario_directory())) {
+      if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  }
+  throw ScenarioError({{"", 0, 0, "case",
+                        "'" + name_or_path + "' is neither a shipped case (" + known +
+                            ") nor an existing scenario file"}});
+}
+
+}  // namespace atc

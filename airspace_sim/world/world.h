@@ -1,0 +1,99 @@
+#pragma once
+/// @file
+/// One simulation of a sector: its aircraft and clock, advanced one decision
+/// interval at a time. Knows nothing of policies or DDS: the in-process
+/// runner, training and the airspace_sim process all drive it the same way:
+///
+///   while (!world.finished()) {
+///     reports = world.truth_reports();        // the radar update of this step
+///     for each active aircraft: world.apply(id, advisory)
+///     events = world.advance();               // 12 s in integration steps
+///   }
+///
+/// Within an integration step: move every aircraft, advance the clock, spawn
+/// the aircraft due, detect losses of separation (both aircraft end), then
+/// exits (within the exit radius of the route's end).
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "airspace_sim/detection/separation.h"
+#include "airspace_sim/scenario/spawn_schedule.h"
+#include "airspace_sim/sector/sector.h"
+#include "airspace_sim/surveillance/track_report.h"
+#include "airspace_sim/traffic/action.h"
+#include "airspace_sim/traffic/aircraft.h"
+
+namespace atc {
+
+/// A loss of separation with the time it was detected.
+struct SeparationEvent {
+  std::int64_t step = 0;  // decision step during which it happened
+  double t_s = 0.0;
+  SeparationLoss loss;
+};
+
+/// What happened during one decision interval.
+struct StepEvents {
+  std::vector<AircraftId> spawned;
+  std::vector<AircraftId> exited;
+  std::vector<AircraftId> lost;  // ended by a loss of separation
+  std::vector<SeparationEvent> separation_losses;
+};
+
+class World final {
+ public:
+  /// A simulation of `sector` with the spawn schedule drawn from `seed`.
+  World(std::shared_ptr<const Sector> sector, std::uint64_t seed);
+  /// A simulation with an explicit schedule (ids must be 0..n-1 in order).
+  World(std::shared_ptr<const Sector> sector, std::vector<SpawnEvent> schedule);
+
+  World(const World&) = default;
+  World& operator=(const World&) = default;
+
+  const Sector& sector() const { return *sector_; }
+  const std::vector<SpawnEvent>& schedule() const { return schedule_; }
+
+  /// Decision steps completed; the current step's time is step() * interval.
+  std::int64_t step() const { return step_; }
+  double t_s() const { return t_s_; }
+  /// Every scheduled aircraft has spawned and reached a terminal state.
+  bool finished() const { return next_spawn_ == schedule_.size() && active_.empty(); }
+
+  /// Aircraft flying now, ascending id.
+  std::span<const AircraftState> active() const { return active_; }
+  const AircraftState* find_active(AircraftId id) const;
+  /// Aircraft that reached a terminal state, in order of ending.
+  std::span<const AircraftState> ended() const { return ended_; }
+
+  /// The true report of an active aircraft at the current step.
+  TrackReport report(const AircraftState& aircraft) const;
+  /// True reports of every active aircraft (ascending id): the radar update.
+  std::vector<TrackReport> truth_reports() const;
+
+  /// Applies an advisory to an active aircraft for the coming interval.
+  /// Throws std::invalid_argument if `id` is not active.
+  void apply(AircraftId id, Action action);
+  /// No valid advisory arrived for `id`: it holds speed, and it is counted.
+  void force_hold(AircraftId id);
+
+  /// Integrates one decision interval.
+  StepEvents advance();
+
+ private:
+  AircraftState* find_mutable(AircraftId id);
+  void spawn_due(StepEvents& events);
+
+  std::shared_ptr<const Sector> sector_;
+  std::vector<SpawnEvent> schedule_;
+  std::size_t next_spawn_ = 0;
+  std::int64_t step_ = 0;
+  std::int64_t substep_ = 0;  // integration steps completed (time = substep_ * dt)
+  double t_s_ = 0.0;
+  std::vector<AircraftState> active_;
+  std::vector<AircraftState> ended_;
+};
+
+}  // namespace atc

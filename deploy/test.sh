@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Sets up (packages, configure, build) and runs the whole test suite.
+set -euo pipefail
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD_DIR=${BUILD_DIR:-$ROOT/build}
+"$ROOT/deploy/setup.sh"
+cd "$BUILD_DIR"
+ctest --output-on-failure -j "${JOBS:-2}" "$@"

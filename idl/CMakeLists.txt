@@ -1,0 +1,28 @@
+# The wire contract: DDS types generated from the IDL files at build time
+# (never committed) into the library atc_msg. Generated headers land in
+# <build>/idl/atc_msg/ and are included as "atc_msg/<name>PubSubTypes.h".
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+set(ATC_IDL_TYPES aircraft_state speed_advisory sim_clock separation_event aircraft_lifecycle)
+set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/atc_msg)
+file(MAKE_DIRECTORY ${_gen_dir})
+
+set(_gen_sources)
+foreach(_type IN LISTS ATC_IDL_TYPES)
+  set(_idl ${CMAKE_CURRENT_SOURCE_DIR}/${_type}.idl)
+  set(_out ${_gen_dir}/${_type}.h ${_gen_dir}/${_type}.cxx
+           ${_gen_dir}/${_type}PubSubTypes.h ${_gen_dir}/${_type}PubSubTypes.cxx)
+  add_custom_command(
+    OUTPUT ${_out}
+    # -replace: without it stale generated files are silently kept.
+    COMMAND ${FASTDDSGEN} -replace -cs -d ${_gen_dir} ${_idl}
+    DEPENDS ${_idl}
+    COMMENT "fastddsgen ${_type}.idl"
+    VERBATIM)
+  list(APPEND _gen_sources ${_gen_dir}/${_type}.cxx ${_gen_dir}/${_type}PubSubTypes.cxx)
+endforeach()
+
+add_library(atc_msg STATIC ${_gen_sources})
+target_include_directories(atc_msg SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(atc_msg PUBLIC fastrtps fastcdr)
+set_target_properties(atc_msg PROPERTIES POSITION_INDEPENDENT_CODE ON)

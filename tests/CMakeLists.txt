@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests of the simulation core, the policies and the wire types.
+add_executable(atc_unit_tests
+  core/baseline_policies_test.cc
+  core/determinism_test.cc
+  core/isa_test.cc
+  core/kinematics_test.cc
+  core/observation_test.cc
+  core/scenario_errors_test.cc
+  core/spawn_schedule_test.cc
+  core/surveillance_test.cc
+  core/world_test.cc
+  idl/round_trip_test.cc
+)
+target_link_libraries(atc_unit_tests PRIVATE atc_airspace atc_doda atc_msg GTest::gtest_main atc_warnings)
+gtest_discover_tests(atc_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Command-line behaviour of the executables, as a user meets it.
+add_test(NAME cli.runner_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_bad_input_test.sh
+         $<TARGET_FILE:atc_run>)
+add_test(NAME cli.runner_repeatable COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_repeatable_test.sh
+         $<TARGET_FILE:atc_run>)

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The same atc_run command twice gives byte-identical result files; another
+# seed gives different ones; no temporary file is left in the output.
+source "$(dirname "$0")/lib.sh"
+RUN=$1
+"$RUN" --case B --policy random --sims 6 --seed 3 --jobs 2 --quiet --out "$TMP/a" >/dev/null || exit 1
+"$RUN" --case B --policy random --sims 6 --seed 3 --jobs 1 --quiet --out "$TMP/b" >/dev/null || exit 1
+"$RUN" --case B --policy random --sims 6 --seed 4 --quiet --out "$TMP/c" >/dev/null || exit 1
+if ! diff -r "$TMP/a" "$TMP/b"; then echo "FAIL: same seed, different files"; FAILURES=$((FAILURES + 1)); fi
+if cmp -s "$TMP/a/simulations.csv" "$TMP/c/simulations.csv"; then echo "FAIL: other seed, same results"; FAILURES=$((FAILURES + 1)); fi
+for f in simulations.csv aircraft.csv separation_violations.log summary.json summary.txt; do
+  [ -s "$TMP/a/$f" ] || { echo "FAIL: $f missing"; FAILURES=$((FAILURES + 1)); }
+done
+if ls -A "$TMP/a" | grep -q '\.tmp\.'; then echo "FAIL: temporary file left"; FAILURES=$((FAILURES + 1)); fi
+finish
