@@ -19,6 +19,7 @@ add_library(atc_airspace STATIC
   scenario/scenario_error.cc
   scenario/scenario_file.cc
   scenario/spawn_schedule.cc
+  scenario/synthetic.cc
   scenario/validate.cc
   sector/sector.cc
   stats/summary_stats.cc

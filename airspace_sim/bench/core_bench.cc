@@ -1,10 +1,8 @@
-// Throughput of the simulation core: aircraft-steps per second (one
-// aircraft advanced one integration step, with separation detection), with
-// 30 and with 300 aircraft in the air, and whole decision steps with the
-// observation of every aircraft built.
-//
-// The synthetic scenario keeps N aircraft flying: N/4 aircraft on each of
-// the four routes of case D, spread along them, flying hold.
+// Throughput of the simulation core, single thread: aircraft-steps per
+// second (one aircraft advanced one 1 s integration step, with loss-of-
+// separation and exit detection) with 30 and with 300 aircraft in the air,
+// and the cost of building every aircraft's observation at a decision step.
+// Traffic: the synthetic steady:N sector (N aircraft flying at once, hold).
 
 #include <chrono>
 #include <cstdio>
@@ -18,70 +16,49 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// A world with `n` aircraft already spread along the routes.
-atc::World make_world(const std::shared_ptr<const atc::Sector>& sector, int n) {
-  std::vector<atc::SpawnEvent> schedule;
-  for (int i = 0; i < n; ++i) schedule.push_back({0.0, i % sector->routes().size(), static_cast<atc::AircraftId>(i)});
-  atc::World w(sector, schedule);
-  return w;
-}
-
 struct Figures {
   double aircraft_steps_per_s;
-  double decision_steps_per_s;
   double observe_us_per_aircraft;
+  double decision_step_ms;  // integrate 12 s + observe every aircraft
 };
 
 Figures measure(int n) {
-  atc::Scenario s = atc::load_scenario("D");
-  s.traffic.total_aircraft = n;
-  s.separation.los_nm = 0.01;  // keep everyone flying: measure cost, not outcomes
-  s.separation.exit_nm = 0.1;
-  // Longer routes so the aircraft stay in the air for the whole measurement.
-  auto sector = std::make_shared<const atc::Sector>(s);
-  atc::World world = make_world(sector, n);
-  // Spread them: advance with different speeds for a while.
-  for (const auto& a : world.active()) {
-    world.apply(a.id, a.id % 3 == 0 ? atc::Action::kSlowDown : (a.id % 3 == 1 ? atc::Action::kHold : atc::Action::kSpeedUp));
-  }
-  for (int k = 0; k < 20; ++k) world.advance();
+  auto sector = std::make_shared<const atc::Sector>(atc::load_scenario("steady:" + std::to_string(n)));
+  atc::World world(sector, 1);
+  while (static_cast<int>(world.active().size()) < n) world.advance();  // everyone airborne
 
-  // Integration throughput (advance includes detection and exits).
-  const int steps = n >= 300 ? 100 : 400;
-  const auto t0 = Clock::now();
+  const int steps = 150;  // 30 simulated minutes, all aircraft stay airborne
   long aircraft_steps = 0;
-  for (int k = 0; k < steps && !world.finished(); ++k) {
+  const auto t0 = Clock::now();
+  for (int k = 0; k < steps; ++k) {
     aircraft_steps += static_cast<long>(world.active().size()) * sector->substeps_per_decision();
     world.advance();
   }
-  const double adv_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double advance_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (static_cast<int>(world.active().size()) != n) std::fprintf(stderr, "warning: aircraft left the air\n");
 
-  // Observation cost for every aircraft at one step, repeated.
-  atc::ObservationConfig cfg;
+  const atc::ObservationConfig cfg;
   atc::Observation obs;
   const std::vector<atc::TrackReport> reports = world.truth_reports();
-  const int reps = n >= 300 ? 20 : 200;
+  const int reps = 3000 / n + 5;
   const auto t1 = Clock::now();
   for (int r = 0; r < reps; ++r) {
     for (const atc::TrackReport& own : reports) atc::observe(*sector, cfg, own, reports, obs);
   }
-  const double obs_s = std::chrono::duration<double>(Clock::now() - t1).count();
-  const double obs_per_step_s = obs_s / reps;
-  const double adv_per_step_s = adv_s / steps;
-  return {static_cast<double>(aircraft_steps) / adv_s, 1.0 / (adv_per_step_s + obs_per_step_s),
-          1e6 * obs_s / (reps * static_cast<double>(reports.size()))};
+  const double observe_s = std::chrono::duration<double>(Clock::now() - t1).count();
+  return {static_cast<double>(aircraft_steps) / advance_s, 1e6 * observe_s / (reps * static_cast<double>(n)),
+          1e3 * (advance_s / steps + observe_s / reps)};
 }
 
 }  // namespace
 
 int main() {
-  std::printf("ATC-DODA simulation core benchmark (ISA %s, 1 thread)\n", ATC_ISA_LEVEL);
-  std::printf("%-10s %22s %26s %22s\n", "aircraft", "aircraft-steps/s", "decision steps/s (+obs)", "observe us/aircraft");
+  std::printf("ATC-DODA simulation core (ISA %s, 1 thread, steady:N sector, hold)\n", ATC_ISA_LEVEL);
+  std::printf("%-10s %20s %22s %24s\n", "aircraft", "aircraft-steps/s", "observe us/aircraft", "decision step ms (12 s)");
   for (int n : {30, 300}) {
     const Figures f = measure(n);
-    std::printf("%-10d %22.3g %26.1f %22.2f\n", n, f.aircraft_steps_per_s, f.decision_steps_per_s, f.observe_us_per_aircraft);
+    std::printf("%-10d %20.3g %22.2f %24.3f\n", n, f.aircraft_steps_per_s, f.observe_us_per_aircraft, f.decision_step_ms);
   }
-  std::printf("(one aircraft-step = one aircraft advanced one 1 s integration step, with LoS and exit detection;\n"
-              " BlueSky, Python, case B with 30 aircraft: ~6-9 thousand aircraft-steps/s per performance.md)\n");
+  std::printf("BlueSky (Python, case B, 30 aircraft, 1 s step): ~6-9e3 aircraft-steps/s (performance.md)\n");
   return 0;
 }

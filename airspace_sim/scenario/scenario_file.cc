@@ -14,6 +14,7 @@
 #include "airspace_sim/scenario/bluesky_scn.h"
 #include "airspace_sim/scenario/density.h"
 #include "airspace_sim/scenario/scenario_error.h"
+#include "airspace_sim/scenario/synthetic.h"
 #include "airspace_sim/scenario/validate.h"
 
 namespace atc {
@@ -273,6 +274,14 @@ std::string scenario_directory() {
 Scenario load_scenario(const std::string& name_or_path) {
   namespace fs = std::filesystem;
   std::string key = lower(name_or_path);
+  if (key.rfind("steady:", 0) == 0) {
+    char* end = nullptr;
+    const long n = std::strtol(key.c_str() + 7, &end, 10);
+    if (*end != '\0' || end == key.c_str() + 7) {
+      throw ScenarioError({{"", 0, 0, "case", "steady:N needs a number, got '" + name_or_path + "'"}});
+    }
+    return steady_traffic_scenario(static_cast<int>(n));
+  }
   if (key.size() == 1 && key[0] >= 'a' && key[0] <= 'z') key = "case_" + key;
   const fs::path shipped = fs::path(scenario_directory()) / (key + ".yaml");
   if (key.rfind("case_", 0) == 0 && fs::exists(shipped)) return load_scenario_file(shipped.string());

@@ -18,7 +18,8 @@ Scenario load_scenario_file(const std::string& path);
 /// Parses scenario YAML text; `source` names it in messages. Throws ScenarioError.
 Scenario parse_scenario_yaml(std::string_view text, const std::string& source);
 
-/// A shipped case ("A".."D", "case_b", any case) or a path to a scenario
+/// A shipped case ("A".."D", "case_b", any case), a synthetic sector
+/// ("steady:N", see synthetic.h) or a path to a scenario
 /// file (.yaml, or a BlueSky .scn imported by bluesky_scn.h). Throws
 /// ScenarioError naming the known cases when `name_or_path` is neither.
 Scenario load_scenario(const std::string& name_or_path);

@@ -83,7 +83,9 @@ TEST(Surveillance, DelayShowsTheReportOfEarlierUpdates) {
   for (std::size_t k = 0; k < truth.size(); ++k) {
     pic.update(static_cast<std::int64_t>(k), truth[k]);
     for (const TrackReport& shown : pic.tracks()) EXPECT_EQ(shown.step, static_cast<std::int64_t>(k) - 2);
-    if (k < 2) EXPECT_TRUE(pic.tracks().empty());
+    if (k < 2) {
+      EXPECT_TRUE(pic.tracks().empty());
+    }
   }
 }
 
