@@ -2,5 +2,18 @@
 # (no DDS). The policy catalog joins learned and non-learned policies.
 add_library(atc_doda STATIC
   catalog/policy_catalog.cc
+  nn/init.cc
+  nn/model_file.cc
+  nn/network.cc
+  train/ppo.cc
+  train/rollout.cc
+  train/trainer.cc
+  voting/doda_config.cc
+  voting/doda_policy.cc
+  voting/state_augmentation.cc
+  voting/vote.cc
 )
-target_link_libraries(atc_doda PUBLIC atc_airspace PRIVATE atc_warnings)
+target_link_libraries(atc_doda PUBLIC atc_airspace PRIVATE atc_warnings nlohmann_json::nlohmann_json Threads::Threads)
+
+add_executable(atc_train train/train_main.cc)
+target_link_libraries(atc_train PRIVATE atc_doda CLI11::CLI11 atc_warnings)

@@ -38,11 +38,13 @@ int run(const Options& opt) {
   // Everything that can be wrong in the input is checked before anything runs.
   const auto sector = std::make_shared<const atc::Sector>(
       atc::apply_overrides(atc::load_scenario(opt.scenario), opt.overrides));
-  const atc::PolicyFactory factory = atc::make_policy_factory(opt.policy);
+  const atc::PolicyBundle policy = atc::make_policy(opt.policy);
+  const atc::PolicyFactory& factory = policy.factory;
 
   atc::EpisodeConfig config;
   config.record_tracks = opt.record_tracks;
-  atc::RunDescription run{"atc_run", opt.policy.name, atc::describe_policy(opt.policy),
+  config.observation = policy.observation;
+  atc::RunDescription run{"atc_run", opt.policy.name, policy.details,
                           atc::describe(config.surveillance), opt.seed, opt.simulations};
 
   std::vector<atc::SimulationResult> results(static_cast<std::size_t>(opt.simulations));
@@ -56,11 +58,11 @@ int run(const Options& opt) {
     std::vector<std::jthread> workers;
     for (int w = 0; w < jobs; ++w) {
       workers.emplace_back([&] {
-        const std::unique_ptr<atc::Policy> policy = factory();
+        const std::unique_ptr<atc::Policy> instance = factory();
         for (int i = next++; i < opt.simulations && !g_stop.load(); i = next++) {
           try {
             results[static_cast<std::size_t>(i)] =
-                atc::run_simulation(sector, opt.seed + static_cast<std::uint64_t>(i), i, *policy, config);
+                atc::run_simulation(sector, opt.seed + static_cast<std::uint64_t>(i), i, *instance, config);
             ++done;
           } catch (const std::exception& e) {
             errors[static_cast<std::size_t>(i)] = e.what();
@@ -103,6 +105,11 @@ int main(int argc, char** argv) {
   app.add_option("--interarrival", opt.overrides.interarrival, "Custom inter-arrival interval MIN:MAX in seconds");
   app.add_option("--aircraft", opt.overrides.aircraft, "Aircraft per simulation (scenario default: 30)");
   app.add_option("--policy", opt.policy.name, "Policy: " + known_policies)->required();
+  app.add_option("--model", opt.policy.model_path, "Model file of the learned policies (default: the shipped case-A model)");
+  app.add_option("--doda-n", opt.policy.doda.dropout_passes, "DODA: MC-dropout passes n (default 5)");
+  app.add_option("--doda-m", opt.policy.doda.disturbed_states, "DODA: disturbed states m (default 5)");
+  app.add_option("--doda-p", opt.policy.doda.dropout_p, "DODA: dropout probability p at execution (default 0.2)");
+  app.add_option("--doda-a", opt.policy.doda.noise_amplitude, "DODA: state noise amplitude a, U(-a, a) (default 0.1)");
   app.add_option("--sims", opt.simulations, "Number of simulations")->check(CLI::Range(1, 1000000));
   app.add_option("--seed", opt.seed, "Seed of the first simulation; simulation i uses seed + i");
   app.add_option("--jobs", opt.jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 256));

@@ -108,7 +108,9 @@ TEST(ScenarioErrors, UnknownCaseNamesTheShippedOnes) {
 
 TEST(ScenarioErrors, UnknownPolicyNamesTheKnownOnes) {
   try {
-    make_policy_factory(PolicyOptions{"greedy"});
+    PolicyOptions options;
+    options.name = "greedy";
+    make_policy_factory(options);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'greedy'"), std::string::npos);

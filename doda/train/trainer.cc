@@ -1,0 +1,166 @@
+#include "doda/train/trainer.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "airspace_sim/scenario/overrides.h"
+#include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/util/atomic_file.h"
+#include "doda/nn/model_file.h"
+
+namespace atc::train {
+namespace {
+
+std::string fmt(const char* format, auto... args) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, format, args...);
+  return buf;
+}
+
+nn::ModelInfo model_info(const TrainConfig& c, const Sector& sector, long episodes, double rolling) {
+  nn::ModelInfo info;
+  info.dropout_p = c.ppo.dropout_p;
+  info.observation = c.observation;
+  info.max_route_nm = sector.routes().max_length_m() / 1852.0;
+  info.tas_min_mps = sector.performance().tas_min_mps;
+  info.tas_max_mps = sector.performance().tas_max_mps;
+  info.los_nm = sector.scenario().separation.los_nm;
+  info.training_case = sector.scenario().name;
+  info.training_density = sector.scenario().traffic.density;
+  info.training_seed = c.seed;
+  info.episodes = episodes;
+  info.rolling_mean_score = rolling;
+  info.rolling_window = c.rolling_window;
+  info.threads = c.threads;
+  info.source_revision = c.source_revision;
+  info.notes = "PPO: lr " + fmt("%g", c.ppo.adam.learning_rate) + ", clip " + fmt("%g", c.ppo.clip) + ", minibatch " +
+               std::to_string(c.ppo.minibatch) + ", epochs " + std::to_string(c.ppo.epochs) + ", episodes/update " +
+               std::to_string(c.episodes_per_update);
+  return info;
+}
+
+void plot(const std::string& dir) {
+  const std::string gp = std::string(ATC_SOURCE_DIR) + "/doda/train/plot_learning_curve.gp";
+  const std::string cmd = "command -v gnuplot >/dev/null 2>&1 && gnuplot -e \"dir='" + dir + "'\" '" + gp +
+                          "' >/dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    // gnuplot is optional: the CSV holds the curve.
+  }
+}
+
+}  // namespace
+
+TrainResult train(const TrainConfig& c, const std::function<void(const TrainProgress&)>& progress) {
+  if (c.episodes < 1) throw std::invalid_argument("--episodes must be at least 1");
+  if (c.episodes_per_update < 1) throw std::invalid_argument("--episodes-per-update must be at least 1");
+  if (c.threads < 1 || c.threads > 64) throw std::invalid_argument("--threads must be in [1, 64]");
+  if (c.rolling_window < 1) throw std::invalid_argument("--window must be at least 1");
+  const auto sector = std::make_shared<const Sector>(
+      apply_overrides(load_scenario(c.scenario), ScenarioOverrides{c.density, std::nullopt, std::nullopt}));
+  std::filesystem::create_directories(c.out_dir);
+
+  nn::Parameters<float> params =
+      c.init_model.empty() ? nn::glorot_init(c.seed) : nn::load_model(c.init_model).parameters;
+  Adam adam(static_cast<Eigen::Index>(nn::kParameterCount), c.ppo.adam);
+  EpisodeConfig episode_config;
+  episode_config.observation = c.observation;
+
+  nlohmann::ordered_json cj;
+  cj["scenario"] = sector->scenario().name;
+  cj["density"] = sector->scenario().traffic.density;
+  cj["seed"] = c.seed;
+  cj["episode_seed_base"] = c.episode_seed_base;
+  cj["episodes"] = c.episodes;
+  cj["episodes_per_update"] = c.episodes_per_update;
+  cj["threads"] = c.threads;
+  cj["rolling_window"] = c.rolling_window;
+  cj["init_model"] = c.init_model;
+  cj["source_revision"] = c.source_revision;
+  cj["ppo"] = {{"learning_rate", c.ppo.adam.learning_rate}, {"clip", c.ppo.clip}, {"entropy_coef", c.ppo.entropy_coef},
+               {"value_coef", c.ppo.value_coef}, {"minibatch", c.ppo.minibatch}, {"epochs", c.ppo.epochs},
+               {"gamma", c.ppo.gamma}, {"lambda", c.ppo.lambda}, {"max_grad_norm", c.ppo.max_grad_norm},
+               {"dropout_p", c.ppo.dropout_p}};
+  write_file_atomically(c.out_dir + "/train_config.json", cj.dump(2) + "\n");
+
+  std::string curve =
+      "episode,seed,score,los_events,speed_changes,rolling_mean,update,policy_loss,value_loss,entropy,approx_kl,"
+      "clip_fraction,grad_norm\n";
+  std::deque<double> window;
+  double window_sum = 0.0;
+  TrainResult result;
+  result.best_rolling_mean = -1.0;
+  result.best_model_path = c.out_dir + "/best.model";
+  TrainProgress prog;
+  const auto t0 = std::chrono::steady_clock::now();
+  long episode = 0;
+  for (long update = 0; episode < c.episodes; ++update) {
+    const int count = static_cast<int>(std::min<long>(c.episodes_per_update, c.episodes - episode));
+    std::vector<Episode> batch(static_cast<std::size_t>(count));
+    {
+      std::atomic<int> next{0};
+      std::vector<std::jthread> pool;
+      for (int w = 0; w < std::min(c.threads, count); ++w) {
+        pool.emplace_back([&] {
+          for (int i = next++; i < count; i = next++) {
+            const long e = episode + i;
+            batch[static_cast<std::size_t>(i)] =
+                collect_episode(sector, params, c.episode_seed_base + static_cast<std::uint64_t>(e), static_cast<int>(e),
+                                episode_config, c.reward, c.ppo.gamma, c.ppo.lambda);
+          }
+        });
+      }
+    }
+    std::vector<Transition> transitions;
+    for (Episode& ep : batch) {
+      for (Transition& t : ep.transitions) transitions.push_back(std::move(t));
+    }
+    const UpdateStats st = ppo_update(c.ppo, transitions, params, adam, c.seed, update, c.threads);
+
+    for (const Episode& ep : batch) {
+      const double score = ep.result.score;
+      window.push_back(score);
+      window_sum += score;
+      if (static_cast<int>(window.size()) > c.rolling_window) {
+        window_sum -= window.front();
+        window.pop_front();
+      }
+      const double rolling = window_sum / static_cast<double>(window.size());
+      curve += fmt("%ld,%llu,%d,%d,%d,%.4f,%ld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", episode,
+                   static_cast<unsigned long long>(ep.result.seed), ep.result.score, ep.result.los_events,
+                   ep.result.speed_changes, rolling, update, st.policy_loss, st.value_loss, st.entropy, st.approx_kl,
+                   st.clip_fraction, st.grad_norm);
+      ++episode;
+      prog.rolling_mean = rolling;
+      prog.last_score = score;
+    }
+    // Keep the model of the best full-window rolling mean (weights after this update).
+    const bool full = static_cast<int>(window.size()) == c.rolling_window || episode >= c.episodes;
+    if (full && prog.rolling_mean > result.best_rolling_mean) {
+      result.best_rolling_mean = prog.rolling_mean;
+      result.best_at_episode = episode;
+      nn::save_model(result.best_model_path, {model_info(c, *sector, episode, prog.rolling_mean), params});
+    }
+    write_file_atomically(c.out_dir + "/learning_curve.csv", curve);
+    if (update % 25 == 0 || episode >= c.episodes) {
+      nn::save_model(c.out_dir + "/last.model", {model_info(c, *sector, episode, prog.rolling_mean), params});
+      plot(c.out_dir);
+    }
+    prog.episodes_done = episode;
+    prog.best_rolling_mean = result.best_rolling_mean;
+    prog.last_update = st;
+    if (progress) progress(prog);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (c.time_limit_s > 0.0 && elapsed > c.time_limit_s) break;
+  }
+  nn::save_model(c.out_dir + "/last.model", {model_info(c, *sector, episode, prog.rolling_mean), params});
+  plot(c.out_dir);
+  result.episodes = episode;
+  return result;
+}
+
+}  // namespace atc::train
