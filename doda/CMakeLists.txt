@@ -17,3 +17,6 @@ target_link_libraries(atc_doda PUBLIC atc_airspace PRIVATE atc_warnings nlohmann
 
 add_executable(atc_train train/train_main.cc)
 target_link_libraries(atc_train PRIVATE atc_doda CLI11::CLI11 atc_warnings)
+
+add_executable(atc_decision_bench bench/decision_bench.cc)
+target_link_libraries(atc_decision_bench PRIVATE atc_doda atc_warnings)

@@ -1,6 +1,6 @@
 # Learning curve of a training run: gnuplot -e "dir='runs/train'" plot_learning_curve.gp
 set datafile separator ","
-set terminal pngcairo size 1200,800 font "sans,10"
+set terminal pngcairo size 1200,800 font "sans,10" noenhanced
 set output dir."/learning_curve.png"
 set multiplot layout 2,1 title "D2MAV-A PPO training (".dir.")"
 set key bottom right

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   app.add_option("--minibatch", c.ppo.minibatch, "PPO minibatch")->check(CLI::Range(8, 1 << 20));
   app.add_option("--epochs", c.ppo.epochs, "PPO epochs per update")->check(CLI::Range(1, 100));
   app.add_option("--entropy", c.ppo.entropy_coef, "Entropy coefficient")->check(CLI::NonNegativeNumber);
+  app.add_option("--gamma", c.ppo.gamma, "Discount factor")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--lambda", c.ppo.lambda, "GAE lambda")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--clip", c.ppo.clip, "PPO clip range")->check(CLI::Range(0.01, 1.0));
   app.add_option("--init", c.init_model, "Continue from this model file");
   app.add_option("--out", c.out_dir, "Output directory")->required();
   bool quiet = false;
