@@ -3,7 +3,7 @@
 # <build>/idl/atc_msg/ and are included as "atc_msg/<name>PubSubTypes.h".
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(ATC_IDL_TYPES aircraft_state speed_advisory sim_clock separation_event aircraft_lifecycle)
+set(ATC_IDL_TYPES aircraft_state speed_advisory sim_clock separation_event aircraft_lifecycle agent_roster)
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/atc_msg)
 file(MAKE_DIRECTORY ${_gen_dir})
 
@@ -26,3 +26,13 @@ add_library(atc_msg STATIC ${_gen_sources})
 target_include_directories(atc_msg SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(atc_msg PUBLIC fastrtps fastcdr)
 set_target_properties(atc_msg PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The DDS layer every process shares: participant and topics from the QoS
+# profile, typed readers and writers, sample <-> core-type mapping, checks.
+add_library(atc_wire STATIC
+  wire/mapping.cc
+  wire/node.cc
+  wire/qos_profile.cc
+  wire/sample_checks.cc
+)
+target_link_libraries(atc_wire PUBLIC atc_msg atc_airspace PRIVATE atc_warnings)

@@ -4,29 +4,38 @@
 
 namespace atc {
 
-SimulationResult summarize(const World& world, int index, std::uint64_t seed,
-                           std::vector<SeparationEvent> violations) {
+SimulationResult summarize(std::vector<AircraftOutcome> outcomes, std::vector<SeparationEvent> violations,
+                           int index, std::uint64_t seed, std::int64_t steps, double end_t_s) {
+  std::sort(outcomes.begin(), outcomes.end(),
+            [](const AircraftOutcome& x, const AircraftOutcome& y) { return x.id < y.id; });
   SimulationResult r;
   r.index = index;
   r.seed = seed;
-  r.steps = world.step();
-  r.end_t_s = world.t_s();
+  r.steps = steps;
+  r.end_t_s = end_t_s;
   double flight_time = 0.0;
-  for (const AircraftState& a : world.ended()) {
-    r.outcomes.push_back({a.id, a.route, a.spawn_t_s, a.end_t_s, a.status, a.speed_changes, a.holds_forced});
-    r.score += a.status == FlightStatus::kExited ? 1 : 0;
-    r.lost_separation += a.status == FlightStatus::kLostSeparation ? 1 : 0;
-    r.speed_changes += a.speed_changes;
-    r.holds_forced += a.holds_forced;
-    flight_time += a.end_t_s - a.spawn_t_s;
+  for (const AircraftOutcome& o : outcomes) {
+    r.score += o.status == FlightStatus::kExited ? 1 : 0;
+    r.lost_separation += o.status == FlightStatus::kLostSeparation ? 1 : 0;
+    r.speed_changes += o.speed_changes;
+    r.holds_forced += o.holds_forced;
+    flight_time += o.end_t_s - o.spawn_t_s;
   }
-  std::sort(r.outcomes.begin(), r.outcomes.end(),
-            [](const AircraftOutcome& x, const AircraftOutcome& y) { return x.id < y.id; });
-  r.aircraft = static_cast<int>(r.outcomes.size());
+  r.aircraft = static_cast<int>(outcomes.size());
   r.mean_flight_time_s = r.aircraft > 0 ? flight_time / r.aircraft : 0.0;
   r.los_events = static_cast<int>(violations.size());
+  r.outcomes = std::move(outcomes);
   r.violations = std::move(violations);
   return r;
+}
+
+SimulationResult summarize(const World& world, int index, std::uint64_t seed,
+                           std::vector<SeparationEvent> violations) {
+  std::vector<AircraftOutcome> outcomes;
+  for (const AircraftState& a : world.ended()) {
+    outcomes.push_back({a.id, a.route, a.spawn_t_s, a.end_t_s, a.status, a.speed_changes, a.holds_forced});
+  }
+  return summarize(std::move(outcomes), std::move(violations), index, seed, world.step(), world.t_s());
 }
 
 }  // namespace atc

@@ -49,6 +49,12 @@ struct SimulationResult {
   std::vector<TrackPoint> tracks;         // empty unless recorded
 };
 
+/// The result of aircraft outcomes (any order) and the violations in the
+/// order they happened; aggregates are summed in id order, so any source of
+/// the same outcomes (a World, DDS lifecycle events) gives identical bits.
+SimulationResult summarize(std::vector<AircraftOutcome> outcomes, std::vector<SeparationEvent> violations,
+                           int index, std::uint64_t seed, std::int64_t steps, double end_t_s);
+
 /// Summarises a finished world and the violations seen while running it.
 SimulationResult summarize(const World& world, int index, std::uint64_t seed,
                            std::vector<SeparationEvent> violations);

@@ -11,6 +11,7 @@
 
 #include "airspace_sim/episode/episode.h"
 #include "airspace_sim/results/run_outputs.h"
+#include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
@@ -23,8 +24,7 @@ std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM; workers finish their
 extern "C" void on_signal(int) { g_stop.store(true); }
 
 struct Options {
-  std::string scenario;
-  atc::ScenarioOverrides overrides;
+  atc::ScenarioChoice scenario;
   atc::PolicyOptions policy;
   int simulations = 50;
   std::uint64_t seed = 1;
@@ -37,7 +37,7 @@ struct Options {
 int run(const Options& opt) {
   // Everything that can be wrong in the input is checked before anything runs.
   const auto sector = std::make_shared<const atc::Sector>(
-      atc::apply_overrides(atc::load_scenario(opt.scenario), opt.overrides));
+      atc::apply_overrides(atc::load_scenario(opt.scenario.scenario), opt.scenario.overrides));
   const atc::PolicyBundle policy = atc::make_policy(opt.policy);
   const atc::PolicyFactory& factory = policy.factory;
 
@@ -98,18 +98,8 @@ int main(int argc, char** argv) {
   Options opt;
   CLI::App app{"atc_run: fly K simulations of a sector in one process and tabulate the scores.\n"
                "Example: atc_run --case B --policy mvp --sims 50 --out runs/b_mvp"};
-  std::string known_policies;
-  for (const std::string& n : atc::policy_names()) known_policies += (known_policies.empty() ? "" : ", ") + n;
-  app.add_option("--case", opt.scenario, "Shipped case A-D, or a scenario file (.yaml, BlueSky .scn)")->required();
-  app.add_option("--density", opt.overrides.density, "Traffic density preset: default (3-6 min), high (2.6-3), low (6-10)");
-  app.add_option("--interarrival", opt.overrides.interarrival, "Custom inter-arrival interval MIN:MAX in seconds");
-  app.add_option("--aircraft", opt.overrides.aircraft, "Aircraft per simulation (scenario default: 30)");
-  app.add_option("--policy", opt.policy.name, "Policy: " + known_policies)->required();
-  app.add_option("--model", opt.policy.model_path, "Model file of the learned policies (default: the shipped case-A model)");
-  app.add_option("--doda-n", opt.policy.doda.dropout_passes, "DODA: MC-dropout passes n (default 5)");
-  app.add_option("--doda-m", opt.policy.doda.disturbed_states, "DODA: disturbed states m (default 5)");
-  app.add_option("--doda-p", opt.policy.doda.dropout_p, "DODA: dropout probability p at execution (default 0.2)");
-  app.add_option("--doda-a", opt.policy.doda.noise_amplitude, "DODA: state noise amplitude a, U(-a, a) (default 0.1)");
+  atc::add_scenario_options(app, opt.scenario);
+  atc::add_policy_options(app, opt.policy);
   app.add_option("--sims", opt.simulations, "Number of simulations")->check(CLI::Range(1, 1000000));
   app.add_option("--seed", opt.seed, "Seed of the first simulation; simulation i uses seed + i");
   app.add_option("--jobs", opt.jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 256));

@@ -1,0 +1,174 @@
+#include "aircraft_agent/agent_process.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <chrono>
+
+#include "aircraft_agent/state_inbox.h"
+#include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/surveillance/traffic_picture.h"
+#include "airspace_sim/util/log.h"
+#include "idl/wire/mapping.h"
+#include "idl/wire/node.h"
+
+namespace atc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::pair<std::string, std::string>> properties_of(const wire::dds::DataReader* reader) {
+  std::vector<std::pair<std::string, std::string>> props;
+  for (const auto& p : reader->get_qos().properties().properties()) props.emplace_back(p.name(), p.value());
+  return props;
+}
+
+class Agent {
+ public:
+  Agent(const AgentOptions& o, const std::atomic<bool>& stop)
+      : o_(o),
+        stop_(stop),
+        name_("aircraft_agent " + std::to_string(o.aircraft) + "." + std::to_string(o.incarnation)),
+        sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
+        policy_bundle_(make_policy(o.policy)),
+        policy_(policy_bundle_.factory()),
+        node_({o.domain, o.qos, "aircraft_agent_" + std::to_string(o.aircraft)}),
+        states_(node_.reader<msg::AircraftState>()),
+        clock_(node_.reader<msg::SimClock>()),
+        advisories_(node_.writer<msg::SpeedAdvisory>()),
+        // The surveillance model is a property of this agent's own state reader (its QoS profile).
+        picture_(sector_->routes(), surveillance_from_properties(properties_of(states_.raw())), o.seed,
+                 sector_->decision_interval_s()),
+        inbox_(*sector_, o.run_id) {
+    // Wake on the clock, which follows a step's states; wait on the states
+    // only when the clock came first. One wake-up per step instead of one per
+    // aircraft keeps 200 agents on 2 cores.
+    clock_waiter_.attach(clock_);
+    state_waiter_.attach(states_);
+  }
+
+  int run() {
+    log("started (pid " + std::to_string(::getpid()) + ", policy " + o_.policy.name + ", surveillance " +
+        describe(picture_.model()) + ")");
+    const auto start = Clock::now();
+    std::vector<wire::Received<msg::AircraftState>> states;
+    std::vector<wire::Received<msg::SimClock>> clocks;
+    while (!stop_.load()) {
+      states.clear();
+      states_.take(states);
+      for (const auto& s : states) {
+        if (const std::string why = inbox_.offer(s.data); !why.empty() && ++state_rejections_logged_ <= 5) {
+          log("rejected state of aircraft " + std::to_string(s.data.aircraft_id()) + ": " + why);
+        }
+      }
+      if (std::getenv("ATC_AGENT_DEBUG") && !states.empty()) {
+        std::string ids;
+        for (const auto& st : states) ids += " " + std::to_string(st.data.aircraft_id()) + "@" + std::to_string(st.data.step());
+        log("debug: states" + ids);
+      }
+      clocks.clear();
+      clock_.take(clocks);
+      if (std::getenv("ATC_AGENT_DEBUG") && !clocks.empty()) log("debug: clock step " + std::to_string(clocks.back().data.step()));
+      for (const auto& c : clocks) {
+        if (c.data.run_id() == o_.run_id) clock_seen_ = c.data;
+      }
+      if (clock_seen_) {
+        const msg::SimClock& c = *clock_seen_;
+        if (c.phase() == msg::RunPhase::RUN_FINISHED || c.phase() == msg::RunPhase::RUN_ABORTED) return finish("run ended");
+        const auto& ids = c.active_ids();
+        const bool own_active = std::binary_search(ids.begin(), ids.end(), o_.aircraft);
+        if (c.step() > decided_step_) {
+          if (own_active && inbox_.complete(c.step(), ids)) {
+            decide(c);
+          } else if (!own_active && active_seen_) {
+            return finish("aircraft ended");
+          }
+        }
+      }
+      if (!active_seen_ && Clock::now() - start > std::chrono::duration<double>(o_.start_timeout_s)) {
+        log("aircraft never appeared within " + std::to_string(o_.start_timeout_s) + " s");
+        return 3;
+      }
+      const bool waiting_for_states = clock_seen_ && clock_seen_->step() > decided_step_ &&
+                                      std::binary_search(clock_seen_->active_ids().begin(),
+                                                         clock_seen_->active_ids().end(), o_.aircraft);
+      (waiting_for_states ? state_waiter_ : clock_waiter_).wait(std::chrono::milliseconds(100));
+    }
+    return 130;
+  }
+
+ private:
+  void log(const std::string& m) const { log_line(name_, m); }
+
+  int finish(const std::string& why) {
+    advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
+    log(why + " after " + std::to_string(decisions_) + " decisions; states rejected " +
+        std::to_string(inbox_.rejected()));
+    return 0;
+  }
+
+  void decide(const msg::SimClock& c) {
+    const auto t0 = Clock::now();
+    // Feed the picture every step received since the last one, in order.
+    const TrackReport* own = nullptr;
+    std::vector<TrackReport> current;
+    for (auto& [step, reports] : inbox_.take_steps(fed_step_, c.step())) {
+      picture_.update(step, reports);
+      fed_step_ = step;
+      if (step == c.step()) current = std::move(reports);
+    }
+    for (const TrackReport& r : current) {
+      if (r.id == o_.aircraft) own = &r;
+    }
+    if (own == nullptr) return;  // cannot happen: complete() saw it
+    observe(*sector_, policy_bundle_.observation, *own, picture_.tracks(), obs_);
+    const Decision d = policy_->decide({*sector_, o_.seed, o_.aircraft, c.step(), *own, picture_.tracks(), obs_});
+    msg::SpeedAdvisory a;
+    a.aircraft_id(o_.aircraft);
+    a.run_id(o_.run_id);
+    a.step(c.step());
+    a.action(wire::to_msg(d.action));
+    a.share_slow_down(d.shares[0]);
+    a.share_hold(d.shares[1]);
+    a.share_speed_up(d.shares[2]);
+    a.agent_pid(static_cast<std::uint32_t>(::getpid()));
+    a.agent_incarnation(o_.incarnation);
+    a.decide_us(std::chrono::duration<float, std::micro>(Clock::now() - t0).count());
+    advisories_.write(a);
+    decided_step_ = c.step();
+    active_seen_ = true;
+    ++decisions_;
+  }
+
+  const AgentOptions& o_;
+  const std::atomic<bool>& stop_;
+  std::string name_;
+  std::shared_ptr<const Sector> sector_;
+  PolicyBundle policy_bundle_;
+  std::unique_ptr<Policy> policy_;
+  wire::Node node_;
+  wire::Reader<msg::AircraftState> states_;
+  wire::Reader<msg::SimClock> clock_;
+  wire::Writer<msg::SpeedAdvisory> advisories_;
+  wire::Waiter clock_waiter_;
+  wire::Waiter state_waiter_;
+  TrafficPicture picture_;
+  StateInbox inbox_;
+  Observation obs_;
+  std::optional<msg::SimClock> clock_seen_;
+  std::int64_t decided_step_ = -1;
+  std::int64_t fed_step_ = -1;
+  bool active_seen_ = false;
+  long decisions_ = 0;
+  int state_rejections_logged_ = 0;
+};
+
+}  // namespace
+
+int run_aircraft_agent(const AgentOptions& options, const std::atomic<bool>& stop) {
+  Agent agent(options, stop);
+  return agent.run();
+}
+
+}  // namespace atc

@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// The aircraft_agent process: one aircraft's decision maker. It subscribes
+/// to the radar states and the clock, builds its own traffic picture and
+/// observation from what it received over DDS (never from the simulator's
+/// memory), runs its policy (plain or DODA) locally, and publishes its
+/// advisory for each step. It ends when its aircraft exits or loses
+/// separation, or when the run ends.
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+#include "airspace_sim/runner/cli_options.h"
+
+namespace atc {
+
+struct AgentOptions {
+  ScenarioChoice scenario;
+  PolicyOptions policy;
+  std::uint64_t seed = 1;        // the simulation's seed: every draw is keyed by it
+  std::uint64_t run_id = 1;
+  std::uint32_t aircraft = 0;
+  std::uint32_t incarnation = 0;
+  int domain = 0;
+  std::string qos;
+  double start_timeout_s = 120.0;  // give up if the aircraft never appears
+};
+
+/// Returns the exit code: 0 aircraft or run ended, 3 the aircraft never
+/// appeared, 130 stopped, 1 runtime failure.
+int run_aircraft_agent(const AgentOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace atc

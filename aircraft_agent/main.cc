@@ -1,0 +1,50 @@
+// aircraft_agent: the decision maker of one aircraft (see agent_process.h).
+// Started by the supervisor (or a host launcher) for one aircraft of one run.
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+
+#include "aircraft_agent/agent_process.h"
+#include "airspace_sim/scenario/scenario_error.h"
+#include "airspace_sim/util/log.h"
+#include "doda/nn/model_file.h"
+#include "idl/wire/qos_profile.h"
+
+namespace {
+std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: stop at the next wake-up
+extern "C" void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  atc::AgentOptions o;
+  std::string qos;
+  CLI::App app{"aircraft_agent: one aircraft's speed advisories from its own view of the traffic over DDS."};
+  app.add_option("--aircraft-id", o.aircraft, "Aircraft id this agent flies")->required();
+  app.add_option("--incarnation", o.incarnation, "0 for the first agent of the aircraft, +1 per replacement");
+  atc::add_scenario_options(app, o.scenario);
+  atc::add_policy_options(app, o.policy);
+  app.add_option("--seed", o.seed, "The simulation's seed (keys every random draw)");
+  app.add_option("--run-id", o.run_id, "Identifier of the simulation on the wire")->required();
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
+  app.add_option("--start-timeout", o.start_timeout_s, "Seconds to wait for the aircraft to appear")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  o.qos = atc::wire::resolve_qos_profile(qos);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const std::string who = "aircraft_agent " + std::to_string(o.aircraft);
+  try {
+    return atc::run_aircraft_agent(o, g_stop);
+  } catch (const atc::ScenarioError& e) {
+    atc::log_line(who, e.what());
+  } catch (const atc::nn::ModelError& e) {
+    atc::log_line(who, e.what());
+  } catch (const std::invalid_argument& e) {
+    atc::log_line(who, e.what());
+  } catch (const std::exception& e) {
+    atc::log_line(who, std::string("error: ") + e.what());
+    return 1;
+  }
+  return 2;
+}

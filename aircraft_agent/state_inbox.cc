@@ -1,0 +1,42 @@
+#include "aircraft_agent/state_inbox.h"
+
+#include "idl/wire/mapping.h"
+#include "idl/wire/sample_checks.h"
+
+namespace atc {
+
+std::string StateInbox::offer(const msg::AircraftState& s) {
+  if (std::string why = wire::check_state(s, *sector_, run_id_); !why.empty()) {
+    ++rejected_;
+    ++reasons_[why];
+    return why;
+  }
+  steps_[s.step()][s.aircraft_id()] = wire::from_msg(s);
+  return "";
+}
+
+bool StateInbox::complete(std::int64_t step, std::span<const std::uint32_t> active) const {
+  const auto it = steps_.find(step);
+  if (it == steps_.end()) return active.empty();
+  for (std::uint32_t id : active) {
+    if (!it->second.contains(id)) return false;
+  }
+  return true;
+}
+
+std::vector<std::pair<std::int64_t, std::vector<TrackReport>>> StateInbox::take_steps(std::int64_t after,
+                                                                                       std::int64_t upto) {
+  std::vector<std::pair<std::int64_t, std::vector<TrackReport>>> out;
+  for (auto it = steps_.begin(); it != steps_.end();) {
+    if (it->first > upto) break;
+    if (it->first > after) {
+      std::vector<TrackReport> reports;
+      for (const auto& [id, r] : it->second) reports.push_back(r);
+      out.emplace_back(it->first, std::move(reports));
+    }
+    it = steps_.erase(it);
+  }
+  return out;
+}
+
+}  // namespace atc

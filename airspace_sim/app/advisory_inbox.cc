@@ -1,0 +1,84 @@
+#include "airspace_sim/app/advisory_inbox.h"
+
+#include <algorithm>
+
+#include "idl/wire/sample_checks.h"
+
+namespace atc {
+
+void AdvisoryInbox::set_agent(AircraftId id, std::uint32_t pid, std::uint32_t incarnation) {
+  roster_[id] = {pid, incarnation};
+  std::vector<std::pair<msg::SpeedAdvisory, std::uint16_t>> again;
+  again.swap(held_);
+  for (const auto& [a, writer] : again) offer(a, writer);
+}
+
+void AdvisoryInbox::begin_step(std::int64_t step, std::span<const AircraftId> active) {
+  step_ = step;
+  active_.assign(active.begin(), active.end());
+  std::sort(active_.begin(), active_.end());
+  accepted_.clear();
+  // Held advisories of earlier steps are stale now.
+  std::erase_if(held_, [&](const auto& h) { return h.first.step() != step; });
+}
+
+std::string AdvisoryInbox::reject(const std::string& reason) {
+  ++rejected_;
+  ++reasons_[reason];
+  return reason;
+}
+
+std::string AdvisoryInbox::judge(const msg::SpeedAdvisory& a, std::uint16_t writer_pid16) const {
+  const auto agent = roster_.find(a.aircraft_id());
+  if (agent->second.pid == 0) return "aircraft has no agent now";
+  if (a.agent_pid() != agent->second.pid || writer_pid16 != static_cast<std::uint16_t>(agent->second.pid & 0xFFFFu)) {
+    return "writer is not the agent of the aircraft";
+  }
+  if (a.agent_incarnation() != agent->second.incarnation) return "advisory of a replaced agent";
+  return "";
+}
+
+std::string AdvisoryInbox::offer(const msg::SpeedAdvisory& a, std::uint16_t writer_pid16) {
+  if (std::string why = wire::check_advisory(a, run_id_, step_); !why.empty()) return reject(why);
+  if (!std::binary_search(active_.begin(), active_.end(), a.aircraft_id())) {
+    return reject("aircraft is not active");
+  }
+  if (use_roster_) {
+    if (!roster_.contains(a.aircraft_id())) {  // the supervisor's entry is on its way
+      held_.emplace_back(a, writer_pid16);
+      return "";
+    }
+    if (std::string why = judge(a, writer_pid16); !why.empty()) return reject(why);
+  }
+  if (accepted_.contains(a.aircraft_id())) return reject("second advisory for the same step");
+  accepted_.emplace(a.aircraft_id(), a);
+  return "";
+}
+
+std::vector<AircraftId> AdvisoryInbox::awaited() const {
+  std::vector<AircraftId> out;
+  for (AircraftId id : active_) {
+    const auto agent = roster_.find(id);
+    const bool has_agent = agent == roster_.end() || agent->second.pid != 0;
+    if (has_agent && !accepted_.contains(id)) out.push_back(id);
+  }
+  return out;
+}
+
+std::vector<AircraftId> AdvisoryInbox::without_agent() const {
+  std::vector<AircraftId> out;
+  for (AircraftId id : active_) {
+    const auto agent = roster_.find(id);
+    if (agent != roster_.end() && agent->second.pid == 0) out.push_back(id);
+  }
+  return out;
+}
+
+bool AdvisoryInbox::complete() const { return awaited().empty(); }
+
+const msg::SpeedAdvisory* AdvisoryInbox::advisory(AircraftId id) const {
+  const auto it = accepted_.find(id);
+  return it == accepted_.end() ? nullptr : &it->second;
+}
+
+}  // namespace atc

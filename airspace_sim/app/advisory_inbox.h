@@ -1,0 +1,72 @@
+#pragma once
+/// @file
+/// The advisories of one decision step, as airspace_sim receives them: which
+/// active aircraft have a valid one, which agent process may speak for each
+/// aircraft (the supervisor's roster), and what was rejected and why.
+/// Nothing here touches DDS entities, so it is tested directly.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "airspace_sim/traffic/aircraft.h"
+#include "atc_msg/speed_advisory.h"
+
+namespace atc {
+
+class AdvisoryInbox final {
+ public:
+  /// With `use_roster` false (agents started by hand, no supervisor) any
+  /// writer may answer for an aircraft; the first valid advisory counts.
+  AdvisoryInbox(std::uint64_t run_id, bool use_roster) : run_id_(run_id), use_roster_(use_roster) {}
+
+  /// The agent process answering for `id`; pid 0 means none (its aircraft
+  /// holds speed and is not waited for). Advisories held back because the
+  /// roster did not know the aircraft yet are re-offered.
+  void set_agent(AircraftId id, std::uint32_t pid, std::uint32_t incarnation);
+
+  /// Starts collecting for `step`, from the `active` aircraft.
+  void begin_step(std::int64_t step, std::span<const AircraftId> active);
+
+  /// Offers a received advisory and the 16-bit process id of its writer's
+  /// participant. Returns "" if it was taken or held back until the roster
+  /// knows the aircraft, else the reason it was rejected (and counts it).
+  std::string offer(const msg::SpeedAdvisory& a, std::uint16_t writer_pid16);
+
+  /// Every active aircraft that has an agent (or is awaiting one) has answered.
+  bool complete() const;
+  /// Active aircraft whose advisory is still awaited.
+  std::vector<AircraftId> awaited() const;
+  /// Active aircraft whose agent is gone (roster pid 0).
+  std::vector<AircraftId> without_agent() const;
+
+  /// The accepted advisory of `id` for this step.
+  const msg::SpeedAdvisory* advisory(AircraftId id) const;
+
+  long rejected() const { return rejected_; }
+  /// Rejections by reason, since construction.
+  const std::map<std::string, long>& rejections() const { return reasons_; }
+
+ private:
+  struct Agent {
+    std::uint32_t pid;
+    std::uint32_t incarnation;
+  };
+  std::string judge(const msg::SpeedAdvisory& a, std::uint16_t writer_pid16) const;
+  std::string reject(const std::string& reason);
+
+  std::uint64_t run_id_;
+  bool use_roster_;
+  std::int64_t step_ = -1;
+  std::vector<AircraftId> active_;
+  std::map<AircraftId, Agent> roster_;
+  std::map<AircraftId, msg::SpeedAdvisory> accepted_;
+  std::vector<std::pair<msg::SpeedAdvisory, std::uint16_t>> held_;  // roster did not know the aircraft yet
+  long rejected_ = 0;
+  std::map<std::string, long> reasons_;
+};
+
+}  // namespace atc

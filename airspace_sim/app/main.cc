@@ -1,0 +1,51 @@
+// airspace_sim: one simulation's world and radar on DDS (see sim_process.h).
+// Started by the supervisor; can be run by hand with agents started by hand.
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "airspace_sim/app/sim_process.h"
+#include "airspace_sim/scenario/scenario_error.h"
+#include "airspace_sim/util/log.h"
+#include "idl/wire/qos_profile.h"
+
+namespace {
+std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: finish the step, publish RUN_ABORTED, exit
+extern "C" void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  atc::SimOptions o;
+  std::string qos;
+  CLI::App app{"airspace_sim: the world and its radar for one distributed simulation.\n"
+               "Publishes atc/aircraft_state and atc/sim_clock each decision step, applies atc/speed_advisory."};
+  atc::add_scenario_options(app, o.scenario);
+  app.add_option("--seed", o.seed, "Simulation seed (spawn schedule, all random draws)");
+  app.add_option("--run-id", o.run_id, "Identifier of this simulation on the wire")->required();
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
+  app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
+  app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second (x1, x10, ...)")
+      ->check(CLI::Range(0.01, 10000.0));
+  app.add_option("--advisory-timeout", o.advisory_timeout_s, "Lockstep: seconds to wait for an advisory before holding")
+      ->check(CLI::PositiveNumber);
+  bool no_roster = false;
+  app.add_flag("--no-roster", no_roster, "Accept advisories from any agent (agents started by hand, no supervisor)");
+  app.add_option("--stats", o.stats_path, "Write round-trip and step-time figures (JSON) here");
+  CLI11_PARSE(app, argc, argv);
+  o.qos = atc::wire::resolve_qos_profile(qos);
+  o.use_roster = !no_roster;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    return atc::run_airspace_sim(o, g_stop);
+  } catch (const atc::ScenarioError& e) {
+    atc::log_line("airspace_sim", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    atc::log_line("airspace_sim", std::string("error: ") + e.what());
+    return 1;
+  }
+}

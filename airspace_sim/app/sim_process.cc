@@ -1,0 +1,243 @@
+#include "airspace_sim/app/sim_process.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "airspace_sim/app/advisory_inbox.h"
+#include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/surveillance/traffic_picture.h"
+#include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/log.h"
+#include "idl/wire/mapping.h"
+#include "idl/wire/node.h"
+
+namespace atc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using wire::Received;
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1), q * static_cast<double>(v.size())))];
+}
+
+class SimProcess {
+ public:
+  SimProcess(const SimOptions& o, const std::atomic<bool>& stop)
+      : o_(o),
+        stop_(stop),
+        sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
+        world_(sector_, o.seed),
+        node_({o.domain, o.qos, "airspace_sim"}),
+        states_(node_.writer<msg::AircraftState>()),
+        clock_(node_.writer<msg::SimClock>()),
+        lifecycle_(node_.writer<msg::AircraftLifecycle>()),
+        separation_(node_.writer<msg::SeparationEvent>()),
+        advisories_(node_.reader<msg::SpeedAdvisory>()),
+        roster_(node_.reader<msg::AgentRoster>()),
+        // The same surveillance model the agents apply, to count its losses.
+        picture_(sector_->routes(), wire::surveillance_from_profile(o.qos), o.seed, sector_->decision_interval_s()),
+        inbox_(o.run_id, o.use_roster) {
+    waiter_.attach(advisories_);
+    waiter_.attach(roster_);
+    if (o.realtime) {  // the advisory deadline follows the time scale
+      auto q = advisories_.raw()->get_qos();
+      const double period = sector_->decision_interval_s() / o.time_scale;
+      q.deadline().period = eprosima::fastrtps::Duration_t(period);
+      advisories_.raw()->set_qos(q);
+    }
+  }
+
+  int run() {
+    log("run " + std::to_string(o_.run_id) + ": " + sector_->scenario().name + ", seed " + std::to_string(o_.seed) +
+        ", " + (o_.realtime ? "real time x" + std::to_string(o_.time_scale) : std::string("lockstep")));
+    for (const AircraftState& a : world_.active()) publish_lifecycle(a, msg::LifecycleEvent::SPAWNED, 0, 0.0);
+    while (!world_.finished() && !stop_.load()) step();
+    publish_clock(stop_.load() ? msg::RunPhase::RUN_ABORTED : msg::RunPhase::RUN_FINISHED);
+    linger();
+    write_stats();
+    log("run " + std::to_string(o_.run_id) + (stop_.load() ? " stopped" : " finished") + " after " +
+        std::to_string(world_.step()) + " steps; advisories rejected " + std::to_string(inbox_.rejected()) +
+        ", holds forced " + std::to_string(holds_forced_));
+    return stop_.load() ? 130 : 0;
+  }
+
+ private:
+  void log(const std::string& m) const { log_line("airspace_sim", m); }
+
+  void step() {
+    const std::int64_t k = world_.step();
+    const std::vector<TrackReport> truth = world_.truth_reports();
+    picture_.update(k, truth);
+    for (const TrackReport& r : truth) states_.write(wire::to_msg(r, *sector_, o_.run_id));
+    active_.clear();
+    for (const TrackReport& r : truth) active_.push_back(r.id);
+    inbox_.begin_step(k, active_);
+    const auto start = Clock::now();
+    publish_clock(msg::RunPhase::RUN_STEP);
+    collect(start);
+    for (AircraftId id : active_) {
+      if (const msg::SpeedAdvisory* a = inbox_.advisory(id)) {
+        world_.apply(id, *wire::from_msg(a->action()));
+      } else {
+        world_.force_hold(id);
+        ++holds_forced_;
+      }
+    }
+    if (o_.realtime) std::this_thread::sleep_until(start + step_period());
+    step_wall_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+    publish_events(world_.advance());
+  }
+
+  Clock::duration step_period() const {
+    return std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(sector_->decision_interval_s() / o_.time_scale));
+  }
+
+  /// Takes advisories and roster updates until every awaited aircraft has
+  /// answered (lockstep) or the step's time is up.
+  void collect(Clock::time_point start) {
+    const Clock::time_point deadline =
+        start + (o_.realtime ? step_period()
+                             : std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.advisory_timeout_s)));
+    std::vector<Received<msg::SpeedAdvisory>> got;
+    std::vector<Received<msg::AgentRoster>> roster;
+    while (!stop_.load()) {
+      roster.clear();
+      roster_.take(roster);
+      for (const auto& r : roster) {
+        if (r.data.run_id() == o_.run_id) inbox_.set_agent(r.data.aircraft_id(), r.data.agent_pid(), r.data.agent_incarnation());
+      }
+      got.clear();
+      advisories_.take(got);
+      for (const auto& g : got) {
+        const std::string why = inbox_.offer(g.data, wire::guid_process_id16(g.writer));
+        if (!why.empty()) {
+          log_rejection(g.data, why);
+        } else if (inbox_.advisory(g.data.aircraft_id()) != nullptr) {
+          round_trip_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+        }
+      }
+      if (!o_.realtime && inbox_.complete()) return;
+      const auto now = Clock::now();
+      if (now >= deadline) break;
+      waiter_.wait(std::chrono::duration_cast<std::chrono::microseconds>(
+          std::min<Clock::duration>(deadline - now, std::chrono::milliseconds(50))));
+    }
+    for (AircraftId id : inbox_.awaited()) {
+      log("step " + std::to_string(world_.step()) + ": no advisory from aircraft " + std::to_string(id) +
+          (o_.realtime ? " before the deadline" : " within the timeout") + "; it holds speed");
+    }
+  }
+
+  void log_rejection(const msg::SpeedAdvisory& a, const std::string& why) {
+    // One line per (aircraft, reason) per run keeps a flood readable.
+    if (logged_rejections_.insert({a.aircraft_id(), why}).second) {
+      log("rejected advisory for aircraft " + std::to_string(a.aircraft_id()) + " (step " + std::to_string(a.step()) +
+          "): " + why + " (further ones of this kind are counted, not logged)");
+    }
+  }
+
+  void publish_clock(msg::RunPhase phase) {
+    msg::SimClock c;
+    c.run_id(o_.run_id);
+    c.step(world_.step());
+    c.t_s(world_.t_s());
+    c.phase(phase);
+    c.deadline_s(o_.realtime ? sector_->decision_interval_s() / o_.time_scale : 0.0);
+    c.active_ids(active_);
+    c.reports_lost(picture_.reports_lost());
+    if (phase != msg::RunPhase::RUN_STEP) c.active_ids({});
+    clock_.write(c);
+  }
+
+  void publish_lifecycle(const AircraftState& a, msg::LifecycleEvent e, std::int64_t step, double t_s) {
+    lifecycle_.write(wire::lifecycle_msg(a, e, step, t_s, o_.run_id));
+  }
+
+  const AircraftState& find_any(AircraftId id) const {
+    if (const AircraftState* a = world_.find_active(id)) return *a;
+    for (const AircraftState& a : world_.ended()) {
+      if (a.id == id) return a;
+    }
+    throw std::logic_error("unknown aircraft " + std::to_string(id));
+  }
+
+  void publish_events(const StepEvents& e) {
+    const std::int64_t step = world_.step() - 1;  // the interval just flown
+    for (AircraftId id : e.spawned) {
+      const AircraftState& a = find_any(id);
+      publish_lifecycle(a, msg::LifecycleEvent::SPAWNED, step, a.spawn_t_s);
+    }
+    for (const SeparationEvent& s : e.separation_losses) separation_.write(wire::to_msg(s, *sector_, o_.run_id));
+    for (AircraftId id : e.lost) {
+      const AircraftState& a = find_any(id);
+      publish_lifecycle(a, msg::LifecycleEvent::LOST_SEPARATION, step, a.end_t_s);
+    }
+    for (AircraftId id : e.exited) {
+      const AircraftState& a = find_any(id);
+      publish_lifecycle(a, msg::LifecycleEvent::EXITED, step, a.end_t_s);
+    }
+  }
+
+  void linger() {
+    const eprosima::fastrtps::Duration_t t(o_.linger_s);
+    for (auto* w : {lifecycle_.raw(), separation_.raw(), clock_.raw()}) w->wait_for_acknowledgments(t);
+  }
+
+  void write_stats() const {
+    if (o_.stats_path.empty()) return;
+    nlohmann::ordered_json j;
+    j["run_id"] = o_.run_id;
+    j["steps"] = world_.step();
+    j["advisories"] = round_trip_us_.size();
+    j["round_trip_us"] = {{"p50", percentile(round_trip_us_, 0.5)}, {"p90", percentile(round_trip_us_, 0.9)},
+                          {"p99", percentile(round_trip_us_, 0.99)}, {"max", percentile(round_trip_us_, 1.0)}};
+    j["step_wall_us"] = {{"p50", percentile(step_wall_us_, 0.5)}, {"p90", percentile(step_wall_us_, 0.9)},
+                         {"p99", percentile(step_wall_us_, 0.99)}, {"max", percentile(step_wall_us_, 1.0)}};
+    double total = 0;
+    for (double v : step_wall_us_) total += v;
+    j["step_wall_us_mean"] = step_wall_us_.empty() ? 0.0 : total / static_cast<double>(step_wall_us_.size());
+    j["advisories_rejected"] = inbox_.rejected();
+    j["holds_forced"] = holds_forced_;
+    eprosima::fastdds::dds::RequestedDeadlineMissedStatus missed;
+    advisories_.raw()->get_requested_deadline_missed_status(missed);
+    j["deadline_misses"] = missed.total_count;
+    write_file_atomically(o_.stats_path, j.dump(2) + "\n");
+  }
+
+  const SimOptions& o_;
+  const std::atomic<bool>& stop_;
+  std::shared_ptr<const Sector> sector_;
+  World world_;
+  wire::Node node_;
+  wire::Writer<msg::AircraftState> states_;
+  wire::Writer<msg::SimClock> clock_;
+  wire::Writer<msg::AircraftLifecycle> lifecycle_;
+  wire::Writer<msg::SeparationEvent> separation_;
+  wire::Reader<msg::SpeedAdvisory> advisories_;
+  wire::Reader<msg::AgentRoster> roster_;
+  wire::Waiter waiter_;
+  TrafficPicture picture_;
+  AdvisoryInbox inbox_;
+  std::vector<AircraftId> active_;
+  long holds_forced_ = 0;
+  std::set<std::pair<AircraftId, std::string>> logged_rejections_;
+  std::vector<double> round_trip_us_;
+  std::vector<double> step_wall_us_;
+};
+
+}  // namespace
+
+int run_airspace_sim(const SimOptions& options, const std::atomic<bool>& stop) {
+  SimProcess sim(options, stop);
+  return sim.run();
+}
+
+}  // namespace atc

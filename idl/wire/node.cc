@@ -1,0 +1,70 @@
+#include "idl/wire/node.h"
+
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+namespace atc::wire {
+
+Node::Node(const NodeOptions& options) : options_(options) {
+  if (options.domain_id < 0 || options.domain_id > 232) {
+    throw WireError("domain id must be in [0, 232], got " + std::to_string(options.domain_id));
+  }
+  load_qos_profile(options.qos_profile);
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("atc_participant", qos) != ReturnCode_t::RETCODE_OK) {
+    throw WireError("QoS profile " + options.qos_profile + ": no participant profile 'atc_participant'");
+  }
+  qos.name(options.name);
+  participant_ = factory->create_participant(options.domain_id, qos);
+  if (participant_ == nullptr) {
+    throw WireError("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
+                    " with profile " + options.qos_profile);
+  }
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) throw WireError("cannot create the publisher/subscriber");
+}
+
+Node::~Node() {
+  // Reverse order of creation: endpoints, then topics, then the participant.
+  for (auto it = readers_.rbegin(); it != readers_.rend(); ++it) subscriber_->delete_datareader(*it);
+  for (auto it = writers_.rbegin(); it != writers_.rend(); ++it) publisher_->delete_datawriter(*it);
+  if (subscriber_) participant_->delete_subscriber(subscriber_);
+  if (publisher_) participant_->delete_publisher(publisher_);
+  for (auto& [name, topic] : topics_) participant_->delete_topic(topic);
+  if (participant_) dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+Waiter::Waiter() { waitset_.attach_condition(guard_); }
+
+Waiter::~Waiter() {
+  for (dds::DataReader* r : readers_) waitset_.detach_condition(r->get_statuscondition());
+  waitset_.detach_condition(guard_);
+}
+
+void Waiter::attach_reader(dds::DataReader* r) {
+  dds::StatusCondition& c = r->get_statuscondition();
+  c.set_enabled_statuses(dds::StatusMask::data_available());
+  waitset_.attach_condition(c);
+  readers_.push_back(r);
+}
+
+bool Waiter::wait(std::chrono::microseconds timeout) {
+  dds::ConditionSeq active;
+  const auto us = timeout.count();
+  const eprosima::fastrtps::Duration_t t(static_cast<std::int32_t>(us / 1000000),
+                                         static_cast<std::uint32_t>((us % 1000000) * 1000));
+  const bool woke = waitset_.wait(active, t) == ReturnCode_t::RETCODE_OK;
+  if (guard_.get_trigger_value()) guard_.set_trigger_value(false);
+  return woke;
+}
+
+void Waiter::wake() { guard_.set_trigger_value(true); }
+
+std::uint16_t guid_process_id16(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  const auto& v = guid.guidPrefix.value;
+  return static_cast<std::uint16_t>(v[4] | (v[5] << 8));
+}
+
+}  // namespace atc::wire

@@ -1,0 +1,170 @@
+#pragma once
+/// @file
+/// One process's DDS participant and the runtime's topics. The participant
+/// comes from the profile "atc_participant" of the loaded QoS file, every
+/// writer and reader from its topic's profile (topics.h), so one file states
+/// the whole communication contract. Entities are deleted in reverse order
+/// of creation when the node is destroyed.
+///
+///   Node node({domain, qos_path, "airspace_sim"});
+///   auto states = node.writer<msg::AircraftState>();
+///   auto advisories = node.reader<msg::SpeedAdvisory>();
+///   Waiter waiter;  waiter.attach(advisories);  waiter.wait(timeout);
+
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include <chrono>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "idl/wire/qos_profile.h"
+#include "idl/wire/topics.h"
+
+namespace atc::wire {
+
+namespace dds = eprosima::fastdds::dds;
+
+struct NodeOptions {
+  int domain_id = 0;        // 0..232 (Fast DDS exits the process above 232)
+  std::string qos_profile;  // path of the XML profile file
+  std::string name;         // participant name, seen in discovery and logs
+};
+
+/// A received sample with the writer that sent it.
+template <typename Msg>
+struct Received {
+  Msg data;
+  eprosima::fastrtps::rtps::GUID_t writer;
+};
+
+template <typename Msg>
+class Writer {
+ public:
+  explicit Writer(dds::DataWriter* w = nullptr) : writer_(w) {}
+  /// Publishes `m`; throws WireError if Fast DDS refuses it.
+  void write(const Msg& m) const {
+    if (!writer_->write(const_cast<Msg*>(&m))) {
+      throw WireError(std::string("write on ") + TopicTraits<Msg>::kName + " failed");
+    }
+  }
+  dds::DataWriter* raw() const { return writer_; }
+
+ private:
+  dds::DataWriter* writer_;
+};
+
+template <typename Msg>
+class Reader {
+ public:
+  explicit Reader(dds::DataReader* r = nullptr) : reader_(r) {}
+  /// Appends every available sample with valid data to `out`; returns how many.
+  std::size_t take(std::vector<Received<Msg>>& out) const {
+    std::size_t n = 0;
+    Msg m;
+    dds::SampleInfo info;
+    while (reader_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      out.push_back({m, info.sample_identity.writer_guid()});
+      ++n;
+    }
+    return n;
+  }
+  dds::DataReader* raw() const { return reader_; }
+
+ private:
+  dds::DataReader* reader_;
+};
+
+class Node final {
+ public:
+  /// Loads the profile file and creates the participant. Throws WireError
+  /// naming what failed.
+  explicit Node(const NodeOptions& options);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  template <typename Msg>
+  Writer<Msg> writer() {
+    dds::DataWriter* w = publisher_->create_datawriter_with_profile(topic<Msg>(), TopicTraits<Msg>::kWriterProfile);
+    if (w == nullptr) throw WireError(std::string("cannot create the writer of ") + TopicTraits<Msg>::kName);
+    writers_.push_back(w);
+    return Writer<Msg>(w);
+  }
+
+  template <typename Msg>
+  Reader<Msg> reader() {
+    dds::DataReader* r = subscriber_->create_datareader_with_profile(topic<Msg>(), TopicTraits<Msg>::kReaderProfile);
+    if (r == nullptr) throw WireError(std::string("cannot create the reader of ") + TopicTraits<Msg>::kName);
+    readers_.push_back(r);
+    return Reader<Msg>(r);
+  }
+
+  dds::DomainParticipant& participant() { return *participant_; }
+  const NodeOptions& options() const { return options_; }
+
+ private:
+  template <typename Msg>
+  dds::Topic* topic() {
+    auto it = topics_.find(TopicTraits<Msg>::kName);
+    if (it != topics_.end()) return it->second;
+    dds::TypeSupport type(new typename TopicTraits<Msg>::PubSubType());
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw WireError(std::string("cannot register the type of ") + TopicTraits<Msg>::kName);
+    }
+    dds::Topic* t = participant_->create_topic(TopicTraits<Msg>::kName, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+    if (t == nullptr) throw WireError(std::string("cannot create topic ") + TopicTraits<Msg>::kName);
+    topics_.emplace(TopicTraits<Msg>::kName, t);
+    return t;
+  }
+
+  NodeOptions options_;
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, dds::Topic*> topics_;
+  std::vector<dds::DataWriter*> writers_;
+  std::vector<dds::DataReader*> readers_;
+};
+
+/// Blocks until data arrives on any attached reader, the timeout passes, or
+/// wake() is called (from a signal-watching thread or another thread).
+class Waiter final {
+ public:
+  Waiter();
+  ~Waiter();
+  Waiter(const Waiter&) = delete;
+  Waiter& operator=(const Waiter&) = delete;
+
+  template <typename Msg>
+  void attach(const Reader<Msg>& r) {
+    attach_reader(r.raw());
+  }
+  /// True if data (or a wake) arrived before the timeout.
+  bool wait(std::chrono::microseconds timeout);
+  /// Makes the current or next wait() return at once.
+  void wake();
+
+ private:
+  void attach_reader(dds::DataReader* r);
+  dds::WaitSet waitset_;
+  dds::GuardCondition guard_;
+  std::vector<dds::DataReader*> readers_;
+};
+
+/// The low 16 bits of the process id that Fast DDS 2.9 writes into bytes 4-5
+/// of a participant's GUID prefix (bytes 6-7 are random). Without
+/// DDS-Security this binds a writer to a process as a consistency check, not
+/// as authentication.
+std::uint16_t guid_process_id16(const eprosima::fastrtps::rtps::GUID_t& guid);
+
+}  // namespace atc::wire

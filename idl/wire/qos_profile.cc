@@ -1,0 +1,72 @@
+#include "idl/wire/qos_profile.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <set>
+
+#include "idl/wire/topics.h"
+
+namespace atc::wire {
+
+std::string resolve_qos_profile(const std::string& option) {
+  if (!option.empty()) return option;
+  if (const char* env = std::getenv(kQosEnvVar); env != nullptr && *env != '\0') return env;
+  return std::string(ATC_SOURCE_DIR) + "/deploy/qos/clean.xml";
+}
+
+void load_qos_profile(const std::string& path) {
+  // Fast DDS keeps loaded profiles in a process-wide registry; mirror it so
+  // a second load of the same file does not re-register (and complain).
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::lock_guard lock(mutex);
+  const std::string key = std::filesystem::weakly_canonical(path).string();
+  if (loaded.contains(key)) return;
+  if (!std::filesystem::is_regular_file(path)) throw WireError("QoS profile " + path + ": no such file");
+  using eprosima::fastdds::dds::DomainParticipantFactory;
+  if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
+    throw WireError("QoS profile " + path + ": Fast DDS could not parse it (see the XMLPARSER errors above)");
+  }
+  namespace xml = eprosima::fastrtps::xmlparser;
+  eprosima::fastrtps::ParticipantAttributes participant;
+  if (xml::XMLProfileManager::fillParticipantAttributes("atc_participant", participant, false) != xml::XMLP_ret::XML_OK) {
+    throw WireError("QoS profile " + path + ": no participant profile 'atc_participant'");
+  }
+  for (const char* p : {TopicTraits<msg::AircraftState>::kReaderProfile, TopicTraits<msg::SpeedAdvisory>::kReaderProfile,
+                        TopicTraits<msg::SimClock>::kReaderProfile, TopicTraits<msg::AircraftLifecycle>::kReaderProfile,
+                        TopicTraits<msg::SeparationEvent>::kReaderProfile, TopicTraits<msg::AgentRoster>::kReaderProfile}) {
+    eprosima::fastrtps::SubscriberAttributes sub;
+    if (xml::XMLProfileManager::fillSubscriberAttributes(p, sub, false) != xml::XMLP_ret::XML_OK) {
+      throw WireError("QoS profile " + path + ": no data_reader profile '" + p + "'");
+    }
+  }
+  for (const char* p : {TopicTraits<msg::AircraftState>::kWriterProfile, TopicTraits<msg::SpeedAdvisory>::kWriterProfile,
+                        TopicTraits<msg::SimClock>::kWriterProfile, TopicTraits<msg::AircraftLifecycle>::kWriterProfile,
+                        TopicTraits<msg::SeparationEvent>::kWriterProfile, TopicTraits<msg::AgentRoster>::kWriterProfile}) {
+    eprosima::fastrtps::PublisherAttributes pub;
+    if (xml::XMLProfileManager::fillPublisherAttributes(p, pub, false) != xml::XMLP_ret::XML_OK) {
+      throw WireError("QoS profile " + path + ": no data_writer profile '" + p + "'");
+    }
+  }
+  loaded.insert(key);
+}
+
+SurveillanceModel surveillance_from_profile(const std::string& path) {
+  load_qos_profile(path);
+  namespace xml = eprosima::fastrtps::xmlparser;
+  eprosima::fastrtps::SubscriberAttributes sub;
+  xml::XMLProfileManager::fillSubscriberAttributes(TopicTraits<msg::AircraftState>::kReaderProfile, sub, false);
+  std::vector<std::pair<std::string, std::string>> props;
+  for (const auto& p : sub.properties.properties()) props.emplace_back(p.name(), p.value());
+  try {
+    return surveillance_from_properties(props);
+  } catch (const std::invalid_argument& e) {
+    throw WireError("QoS profile " + path + ": " + e.what());
+  }
+}
+
+}  // namespace atc::wire

@@ -1,0 +1,86 @@
+#include "supervisor/child_process.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+namespace atc {
+
+std::string ExitStatus::describe() const {
+  if (signal != 0) return std::string("killed by signal ") + std::to_string(signal) + " (" + strsignal(signal) + ")";
+  return "exit code " + std::to_string(code);
+}
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (log < 0) throw std::runtime_error("cannot open log " + log_path + ": " + std::strerror(errno));
+  const pid_t parent = ::getpid();
+  pid_ = ::fork();
+  if (pid_ < 0) {
+    ::close(log);
+    throw std::runtime_error("cannot fork for " + argv.front() + ": " + std::strerror(errno));
+  }
+  if (pid_ == 0) {
+    // Child: only async-signal-safe calls until exec.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
+    ::dup2(log, STDOUT_FILENO);
+    ::dup2(log, STDERR_FILENO);
+    const int devnull = ::open("/dev/null", O_RDONLY);
+    if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::execv(args[0], args.data());
+    const char msg[] = "exec failed\n";
+    if (::write(STDERR_FILENO, msg, sizeof msg - 1) < 0) {
+    }
+    ::_exit(127);
+  }
+  ::close(log);
+}
+
+ChildProcess::~ChildProcess() {
+  if (running()) stop();
+}
+
+bool ChildProcess::poll() {
+  if (status_) return true;
+  int st = 0;
+  const pid_t r = ::waitpid(pid_, &st, WNOHANG);
+  if (r == pid_) {
+    status_ = WIFSIGNALED(st) ? ExitStatus{0, WTERMSIG(st)} : ExitStatus{WEXITSTATUS(st), 0};
+    return true;
+  }
+  return false;
+}
+
+void ChildProcess::signal(int sig) const {
+  if (!status_) ::kill(pid_, sig);
+}
+
+void ChildProcess::stop(std::chrono::milliseconds grace) {
+  if (poll()) return;
+  ::kill(pid_, SIGTERM);
+  const auto until = std::chrono::steady_clock::now() + grace;
+  while (std::chrono::steady_clock::now() < until) {
+    if (poll()) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid_, SIGKILL);
+  int st = 0;
+  ::waitpid(pid_, &st, 0);
+  status_ = ExitStatus{0, SIGKILL};
+}
+
+}  // namespace atc

@@ -1,0 +1,53 @@
+// supervisor: runs K distributed simulations (see supervisor.h). Options on
+// the command line or in a TOML file (--config), same names.
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+
+#include "airspace_sim/util/log.h"
+#include "idl/wire/qos_profile.h"
+#include "supervisor/supervisor.h"
+
+namespace {
+std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: stop every child, write nothing, exit 130
+extern "C" void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  atc::SupervisorOptions o;
+  std::string qos;
+  CLI::App app{"supervisor: distributed simulations, one airspace_sim and one aircraft_agent process per aircraft.\n"
+               "Example: supervisor --case B --policy da+do --sims 20 --out runs/b_dado\n"
+               "         supervisor --config deploy/runs/main.toml"};
+  app.set_config("--config", "", "Read options from a TOML file (keys = option names without --)");
+  atc::add_scenario_options(app, o.scenario);
+  atc::add_policy_options(app, o.policy);
+  app.add_option("--sims", o.simulations, "Number of simulations")->check(CLI::Range(1, 1000000));
+  app.add_option("--seed", o.seed, "Seed of the first simulation; simulation i uses seed + i");
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
+  app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
+  app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second")->check(CLI::Range(0.01, 10000.0));
+  app.add_option("--launch-lead", o.launch_lead_s, "Wall seconds an agent is started before its aircraft enters")
+      ->check(CLI::Range(0.0, 600.0));
+  app.add_option("--max-waiting-agents", o.max_waiting_agents, "Agents started ahead and waiting, at most")
+      ->check(CLI::Range(1, 10000));
+  app.add_option("--advisory-timeout", o.advisory_timeout_s, "Lockstep: seconds airspace_sim waits for an advisory")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--out", o.out_dir, "Output directory (results, logs/)")->required();
+  app.add_option("--sim-binary", o.sim_binary, "airspace_sim executable (default: next to this build)");
+  app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: next to this build)");
+  app.add_flag("--sim-stats", o.sim_stats, "Each airspace_sim writes round-trip and step-time figures to logs/");
+  app.add_flag("--quiet", o.quiet, "No progress bar");
+  CLI11_PARSE(app, argc, argv);
+  o.qos = atc::wire::resolve_qos_profile(qos);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    return atc::run_supervisor(o, g_stop);
+  } catch (const std::exception& e) {
+    atc::log_line("supervisor", std::string("error: ") + e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// A simulation's result as the supervisor sees it on DDS: lifecycle events
+/// give each aircraft's spawn, end and outcome, separation events the
+/// violations, the final clock the steps and end time. summarize() turns
+/// them into the same SimulationResult the in-process runner computes.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+
+#include "airspace_sim/episode/simulation_result.h"
+#include "atc_msg/aircraft_lifecycle.h"
+#include "atc_msg/separation_event.h"
+#include "atc_msg/sim_clock.h"
+
+namespace atc {
+
+class ResultCollector final {
+ public:
+  explicit ResultCollector(std::uint64_t run_id) : run_id_(run_id) {}
+
+  /// Each returns false (and ignores the sample) when it is of another run.
+  bool on_lifecycle(const msg::AircraftLifecycle& e);
+  bool on_separation(const msg::SeparationEvent& e);
+  bool on_clock(const msg::SimClock& c);
+
+  /// The final clock has come and every spawned aircraft has ended.
+  bool finished() const;
+  bool aborted() const { return aborted_; }
+  /// Aircraft spawned and not ended.
+  bool is_active(AircraftId id) const;
+  bool has_ended(AircraftId id) const;
+  int active_count() const;
+  int ended_count() const;
+  std::int64_t step() const { return step_; }
+  double t_s() const { return t_s_; }
+
+  SimulationResult result(int index, std::uint64_t seed) const;
+
+ private:
+  std::uint64_t run_id_;
+  std::map<AircraftId, AircraftOutcome> aircraft_;
+  std::vector<SeparationEvent> violations_;
+  std::int64_t step_ = 0;
+  double t_s_ = 0.0;
+  std::int64_t reports_lost_ = 0;
+  bool final_ = false;
+  bool aborted_ = false;
+};
+
+}  // namespace atc

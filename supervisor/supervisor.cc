@@ -1,0 +1,277 @@
+#include "supervisor/supervisor.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "airspace_sim/random/counter_rng.h"
+#include "airspace_sim/results/run_outputs.h"
+#include "airspace_sim/scenario/scenario_error.h"
+#include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/util/log.h"
+#include "airspace_sim/util/progress_bar.h"
+#include "idl/wire/node.h"
+#include "supervisor/child_process.h"
+#include "supervisor/launch_plan.h"
+#include "supervisor/result_collector.h"
+
+namespace atc {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string sibling_binary(const std::string& dir, const std::string& name) {
+  // build/supervisor/supervisor -> build/<dir>/<name>
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  return (self.parent_path().parent_path() / dir / name).string();
+}
+
+std::string host_name() {
+  char buf[256] = {0};
+  ::gethostname(buf, sizeof buf - 1);
+  return buf;
+}
+
+std::string fmt(const char* format, auto... args) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, format, args...);
+  return buf;
+}
+
+/// One aircraft's agent process and how many came before it.
+struct AgentSlot {
+  std::unique_ptr<ChildProcess> process;
+  std::uint32_t incarnation = 0;
+};
+
+class Supervisor {
+ public:
+  Supervisor(const SupervisorOptions& o, const std::atomic<bool>& stop)
+      : o_(o),
+        stop_(stop),
+        sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
+        policy_(make_policy(o.policy)),
+        surveillance_(wire::surveillance_from_profile(o.qos)),
+        sim_binary_(o.sim_binary.empty() ? sibling_binary("airspace_sim", "airspace_sim") : o.sim_binary),
+        agent_binary_(o.agent_binary.empty() ? sibling_binary("aircraft_agent", "aircraft_agent") : o.agent_binary) {
+    for (const std::string& b : {sim_binary_, agent_binary_}) {
+      if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
+    }
+    if (o.out_dir.empty()) throw std::invalid_argument("--out: an output directory is required");
+    fs::create_directories(fs::path(o.out_dir) / "logs");
+  }
+
+  int run() {
+    wire::Node node({o_.domain, o_.qos, "supervisor"});
+    lifecycle_ = node.reader<msg::AircraftLifecycle>();
+    separation_ = node.reader<msg::SeparationEvent>();
+    clock_ = node.reader<msg::SimClock>();
+    advisories_ = node.reader<msg::SpeedAdvisory>();  // watched for liveliness only
+    roster_ = node.writer<msg::AgentRoster>();
+    waiter_.attach(lifecycle_);
+    waiter_.attach(separation_);
+    waiter_.attach(clock_);
+
+    log(fmt("%d simulations of %s, policy %s, %s, domain %d, QoS %s; logs in %s/logs", o_.simulations,
+            sector_->scenario().name.c_str(), o_.policy.name.c_str(),
+            o_.realtime ? fmt("real time x%g", o_.time_scale).c_str() : "lockstep", o_.domain, o_.qos.c_str(),
+            o_.out_dir.c_str()));
+    ProgressBar bar("simulations", o_.simulations, !o_.quiet);
+    std::vector<SimulationResult> results;
+    for (int i = 0; i < o_.simulations; ++i) {
+      std::optional<SimulationResult> r = run_simulation(i, bar);
+      if (stop_.load()) {
+        bar.finish();
+        log("interrupted: every process started was stopped; nothing written");
+        return 130;
+      }
+      if (!r) {
+        bar.finish();
+        log(fmt("simulation %d failed; nothing written (see %s/logs)", i, o_.out_dir.c_str()));
+        return 1;
+      }
+      results.push_back(std::move(*r));
+      bar.advance(1);
+    }
+    bar.finish();
+    const RunDescription run{"supervisor (distributed, " + std::string(o_.realtime ? "real time" : "lockstep") + ")",
+                             o_.policy.name, policy_.details, describe(surveillance_) + " (QoS " + o_.qos + ")",
+                             o_.seed, o_.simulations};
+    write_run_outputs(o_.out_dir, *sector_, run, results);
+    std::printf("%s", format_summary(*sector_, run, summarize_run(results)).c_str());
+    std::printf("agent processes started: %ld (replacements: %ld)\n", agents_started_, replacements_);
+    std::printf("results: %s/ (summary.json, simulations.csv, aircraft.csv, separation_violations.log); logs: %s/logs/\n",
+                o_.out_dir.c_str(), o_.out_dir.c_str());
+    return 0;
+  }
+
+ private:
+  void log(const std::string& m) const { log_line("supervisor", m); }
+
+  std::vector<std::string> common_args(std::uint64_t seed, std::uint64_t run_id) const {
+    std::vector<std::string> a = o_.scenario.to_args();
+    a.insert(a.end(), {"--seed", std::to_string(seed), "--run-id", std::to_string(run_id), "--domain",
+                       std::to_string(o_.domain), "--qos", o_.qos});
+    return a;
+  }
+
+  void publish_roster(AircraftId id, std::uint64_t run_id, std::uint32_t pid, std::uint32_t incarnation) {
+    msg::AgentRoster r;
+    r.aircraft_id(id);
+    r.run_id(run_id);
+    r.agent_pid(pid);
+    r.agent_incarnation(incarnation);
+    r.host(host_name());
+    roster_.write(r);
+  }
+
+  void launch_agent(AircraftId id, std::uint32_t incarnation, std::uint64_t seed, std::uint64_t run_id,
+                    const std::string& log_path, std::map<AircraftId, AgentSlot>& agents) {
+    std::vector<std::string> args{agent_binary_, "--aircraft-id", std::to_string(id), "--incarnation",
+                                  std::to_string(incarnation)};
+    for (const std::string& a : common_args(seed, run_id)) args.push_back(a);
+    for (const std::string& a : policy_args(o_.policy)) args.push_back(a);
+    AgentSlot& slot = agents[id];
+    slot.process = std::make_unique<ChildProcess>(args, log_path);
+    slot.incarnation = incarnation;
+    publish_roster(id, run_id, static_cast<std::uint32_t>(slot.process->pid()), incarnation);
+    ++agents_started_;
+  }
+
+  std::optional<SimulationResult> run_simulation(int index, ProgressBar& bar) {
+    const std::uint64_t seed = o_.seed + static_cast<std::uint64_t>(index);
+    // Unique on the wire across runs of this machine; results never depend on it.
+    const std::uint64_t run_id =
+        CounterRng::derive_key(static_cast<std::uint64_t>(::getpid()), RngPurpose::kSeedDerivation, seed,
+                               static_cast<std::uint64_t>(index)) >> 12;
+    const std::string stem = (fs::path(o_.out_dir) / "logs" / fmt("sim_%04d", index)).string();
+    LaunchPlan plan(make_spawn_schedule(sector_->scenario(), seed), sector_->decision_interval_s(), o_.launch_lead_s,
+                    o_.max_waiting_agents);
+    ResultCollector collector(run_id);
+    std::map<AircraftId, AgentSlot> agents;
+
+    std::vector<std::string> sim_args{sim_binary_};
+    for (const std::string& a : common_args(seed, run_id)) sim_args.push_back(a);
+    sim_args.insert(sim_args.end(), {"--advisory-timeout", fmt("%g", o_.advisory_timeout_s)});
+    if (o_.realtime) sim_args.insert(sim_args.end(), {"--realtime", "--time-scale", fmt("%g", o_.time_scale)});
+    if (o_.sim_stats) sim_args.insert(sim_args.end(), {"--stats", stem + "_stats.json"});
+    ChildProcess sim(sim_args, stem + ".log");
+
+    const auto start = Clock::now();
+    std::optional<Clock::time_point> sim_exit;
+    int lost_liveliness = 0;
+    std::vector<wire::Received<msg::AircraftLifecycle>> lifecycle;
+    std::vector<wire::Received<msg::SeparationEvent>> separation;
+    std::vector<wire::Received<msg::SimClock>> clock;
+    while (!stop_.load()) {
+      lifecycle.clear();
+      separation.clear();
+      clock.clear();
+      lifecycle_.take(lifecycle);
+      separation_.take(separation);
+      clock_.take(clock);
+      for (const auto& e : lifecycle) collector.on_lifecycle(e.data);
+      for (const auto& e : separation) {
+        if (collector.on_separation(e.data)) {
+          log(fmt("simulation %d: loss of separation at t=%.0f s between aircraft %u and %u, %.2f nm", index, e.data.t_s(),
+                  e.data.aircraft_a(), e.data.aircraft_b(), e.data.dist_m() / 1852.0));
+        }
+      }
+      const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+      for (const auto& c : clock) {
+        if (collector.on_clock(c.data)) plan.observe_clock(c.data.t_s(), wall);
+      }
+
+      // Start the agents whose aircraft enter soon.
+      int waiting = 0;
+      for (const auto& [id, slot] : agents) {
+        waiting += slot.process->running() && !collector.is_active(id) && !collector.has_ended(id) ? 1 : 0;
+      }
+      if (sim.running()) {
+        for (AircraftId id : plan.due(collector.t_s(), waiting)) launch_agent(id, 0, seed, run_id, stem + "_agents.log", agents);
+      }
+
+      // An agent that ends while its aircraft still flies died: hold, replace.
+      for (auto& [id, slot] : agents) {
+        if (!slot.process->running() || !slot.process->poll()) continue;
+        const ExitStatus st = *slot.process->status();
+        if (collector.has_ended(id) || !sim.running()) continue;
+        log(fmt("simulation %d: agent of aircraft %u (pid %d) ended while its aircraft flies: %s; it holds speed, "
+                "replacement %u starting", index, id, slot.process->pid(), st.describe().c_str(), slot.incarnation + 1));
+        publish_roster(id, run_id, 0, slot.incarnation);
+        launch_agent(id, slot.incarnation + 1, seed, run_id, stem + "_agents.log", agents);
+        ++replacements_;
+      }
+      eprosima::fastdds::dds::LivelinessChangedStatus live;
+      advisories_.raw()->get_liveliness_changed_status(live);
+      if (static_cast<int>(live.not_alive_count) > lost_liveliness) {
+        lost_liveliness = live.not_alive_count;
+        log(fmt("simulation %d: an agent's advisory writer lost DDS liveliness (%d not alive)", index, lost_liveliness));
+      }
+
+      bar.advance(0, fmt("sim %d: t=%.0f min, %d flying, %d ended", index, collector.t_s() / 60, collector.active_count(),
+                         collector.ended_count()));
+      if (collector.finished() || collector.aborted()) break;
+      if (sim.poll()) {
+        // Let the simulator's last samples arrive before judging.
+        if (!sim_exit) sim_exit = Clock::now();
+        if (!sim.status()->ok() || Clock::now() - *sim_exit > std::chrono::seconds(5)) break;
+      }
+      waiter_.wait(std::chrono::milliseconds(20));
+    }
+
+    // Agents end by themselves on RUN_FINISHED; stop any that do not.
+    const auto grace = Clock::now() + std::chrono::seconds(5);
+    for (auto& [id, slot] : agents) {
+      while (slot.process->running() && !slot.process->poll() && Clock::now() < grace) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      slot.process->stop();
+    }
+    sim.stop();
+    if (stop_.load()) return std::nullopt;
+    if (!collector.finished() || collector.aborted()) {
+      log(fmt("simulation %d: airspace_sim %s before the simulation finished", index, sim.status()->describe().c_str()));
+      return std::nullopt;
+    }
+    return collector.result(index, seed);
+  }
+
+  const SupervisorOptions& o_;
+  const std::atomic<bool>& stop_;
+  std::shared_ptr<const Sector> sector_;
+  PolicyBundle policy_;
+  SurveillanceModel surveillance_;
+  std::string sim_binary_, agent_binary_;
+  wire::Reader<msg::AircraftLifecycle> lifecycle_;
+  wire::Reader<msg::SeparationEvent> separation_;
+  wire::Reader<msg::SimClock> clock_;
+  wire::Reader<msg::SpeedAdvisory> advisories_;
+  wire::Writer<msg::AgentRoster> roster_;
+  wire::Waiter waiter_;
+  long agents_started_ = 0;
+  long replacements_ = 0;
+};
+
+}  // namespace
+
+int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& stop) {
+  std::unique_ptr<Supervisor> s;
+  try {
+    s = std::make_unique<Supervisor>(options, stop);  // every check before anything starts
+  } catch (const ScenarioError& e) {
+    log_line("supervisor", std::string("configuration: ") + e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    log_line("supervisor", std::string("configuration: ") + e.what());
+    return 2;
+  }
+  return s->run();
+}
+
+}  // namespace atc

@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// The supervisor: runs K simulations of a configuration across processes.
+/// For each simulation it starts airspace_sim, starts every aircraft's
+/// aircraft_agent shortly before the aircraft enters (LaunchPlan), tells the
+/// simulator which process answers for which aircraft (atc/agent_roster),
+/// watches the agents (exit status, DDS liveliness) and replaces one that
+/// dies while its aircraft flies, logs every loss of separation, and
+/// collects the result from DDS events (ResultCollector). At the end it
+/// writes the same result files as atc_run.
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+#include "airspace_sim/runner/cli_options.h"
+
+namespace atc {
+
+struct SupervisorOptions {
+  ScenarioChoice scenario;
+  PolicyOptions policy;
+  int simulations = 1;
+  std::uint64_t seed = 1;          // simulation i uses seed + i
+  int domain = 0;
+  std::string qos;                 // resolved profile path
+  bool realtime = false;
+  double time_scale = 1.0;
+  double launch_lead_s = 1.5;      // wall seconds an agent starts before its aircraft
+  int max_waiting_agents = 6;      // agents started and still waiting for their aircraft, at most
+  double advisory_timeout_s = 60.0;
+  std::string out_dir;
+  std::string sim_binary;          // default: next to the supervisor's own build
+  std::string agent_binary;
+  bool sim_stats = false;          // each airspace_sim writes logs/sim_NNNN_stats.json
+  bool quiet = false;
+};
+
+/// Checks everything, then runs. Returns the exit code: 0 done, 1 a
+/// simulation failed, 2 bad configuration (nothing was started), 130
+/// interrupted by `stop` (everything started was stopped, nothing written).
+int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace atc
