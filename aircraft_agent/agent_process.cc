@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <chrono>
+#include <cstdio>
 
 #include "aircraft_agent/state_inbox.h"
 #include "airspace_sim/scenario/scenario_file.h"
@@ -46,6 +47,11 @@ class Agent {
     // aircraft keeps 200 agents on 2 cores.
     clock_waiter_.attach(clock_);
     state_waiter_.attach(states_);
+    if (!o.trace_path.empty()) {
+      trace_.reset(std::fopen(o.trace_path.c_str(), "w"));
+      if (!trace_) throw std::runtime_error("cannot write the trace " + o.trace_path);
+      std::fputs("step,aircraft,action,intruders,features...\n", trace_.get());
+    }
   }
 
   int run() {
@@ -136,9 +142,26 @@ class Agent {
     a.agent_incarnation(o_.incarnation);
     a.decide_us(std::chrono::duration<float, std::micro>(Clock::now() - t0).count());
     advisories_.write(a);
+    if (trace_) trace(c.step(), d);
     decided_step_ = c.step();
     active_seen_ = true;
     ++decisions_;
+  }
+
+  /// One CSV line: step, aircraft, action, then the 5 ownship and 7 x K
+  /// intruder features (nearest first), full float precision.
+  void trace(std::int64_t step, const Decision& d) {
+    std::string line = std::to_string(step) + "," + std::to_string(o_.aircraft) + "," +
+                       std::to_string(index_of(d.action)) + "," + std::to_string(obs_.intruder_count());
+    char buf[32];
+    const auto put = [&](float v) {
+      std::snprintf(buf, sizeof buf, ",%.9g", static_cast<double>(v));
+      line += buf;
+    };
+    for (int i = 0; i < kOwnshipFeatures; ++i) put(obs_.ownship(i));
+    for (Eigen::Index i = 0; i < obs_.intruders.size(); ++i) put(obs_.intruders.data()[i]);
+    line += "\n";
+    std::fputs(line.c_str(), trace_.get());
   }
 
   const AgentOptions& o_;
@@ -162,13 +185,16 @@ class Agent {
   bool active_seen_ = false;
   long decisions_ = 0;
   int state_rejections_logged_ = 0;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_{nullptr, &std::fclose};
 };
 
 }  // namespace
 
 int run_aircraft_agent(const AgentOptions& options, const std::atomic<bool>& stop) {
-  Agent agent(options, stop);
-  return agent.run();
+  // Never destroyed: the process ends through wire::exit_without_goodbye,
+  // which must not delete the participant (see there).
+  auto* agent = new Agent(options, stop);
+  return agent->run();
 }
 
 }  // namespace atc

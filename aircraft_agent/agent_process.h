@@ -25,6 +25,7 @@ struct AgentOptions {
   int domain = 0;
   std::string qos;
   double start_timeout_s = 120.0;  // give up if the aircraft never appears
+  std::string trace_path;          // optional CSV: every observation and decision
 };
 
 /// Returns the exit code: 0 aircraft or run ended, 3 the aircraft never

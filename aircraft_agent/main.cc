@@ -9,6 +9,7 @@
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
 #include "doda/nn/model_file.h"
+#include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
 
 namespace {
@@ -29,13 +30,14 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   app.add_option("--start-timeout", o.start_timeout_s, "Seconds to wait for the aircraft to appear")->check(CLI::PositiveNumber);
+  app.add_option("--trace", o.trace_path, "Write every observation and decision to this CSV file");
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const std::string who = "aircraft_agent " + std::to_string(o.aircraft);
   try {
-    return atc::run_aircraft_agent(o, g_stop);
+    atc::wire::exit_without_goodbye(atc::run_aircraft_agent(o, g_stop));
   } catch (const atc::ScenarioError& e) {
     atc::log_line(who, e.what());
   } catch (const atc::nn::ModelError& e) {

@@ -41,11 +41,13 @@ add_library(atc_cli STATIC runner/cli_options.cc)
 target_link_libraries(atc_cli PUBLIC atc_doda CLI11::CLI11 PRIVATE atc_warnings)
 
 add_executable(atc_run runner/main.cc)
-target_link_libraries(atc_run PRIVATE atc_airspace atc_doda atc_cli Threads::Threads atc_warnings)
+target_link_libraries(atc_run PRIVATE atc_airspace atc_doda atc_cli atc_wire Threads::Threads atc_warnings)
 
 add_executable(atc_core_bench bench/core_bench.cc)
 target_link_libraries(atc_core_bench PRIVATE atc_airspace atc_warnings)
 
 # The airspace_sim process of the distributed runtime.
-add_executable(airspace_sim app/main.cc app/sim_process.cc app/advisory_inbox.cc)
-target_link_libraries(airspace_sim PRIVATE atc_wire atc_cli nlohmann_json::nlohmann_json atc_warnings)
+add_library(atc_sim_parts STATIC app/sim_process.cc app/advisory_inbox.cc)
+target_link_libraries(atc_sim_parts PUBLIC atc_wire atc_cli PRIVATE nlohmann_json::nlohmann_json atc_warnings)
+add_executable(airspace_sim app/main.cc)
+target_link_libraries(airspace_sim PRIVATE atc_sim_parts atc_warnings)

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--sim-binary", o.sim_binary, "airspace_sim executable (default: next to this build)");
   app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: next to this build)");
   app.add_flag("--sim-stats", o.sim_stats, "Each airspace_sim writes round-trip and step-time figures to logs/");
+  app.add_flag("--agent-traces", o.agent_traces, "Each agent writes its observations and decisions to logs/");
   app.add_flag("--quiet", o.quiet, "No progress bar");
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);

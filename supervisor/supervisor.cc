@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "airspace_sim/random/counter_rng.h"
 #include "airspace_sim/results/run_outputs.h"
@@ -136,6 +137,11 @@ class Supervisor {
                                   std::to_string(incarnation)};
     for (const std::string& a : common_args(seed, run_id)) args.push_back(a);
     for (const std::string& a : policy_args(o_.policy)) args.push_back(a);
+    if (o_.agent_traces) {
+      args.push_back("--trace");
+      args.push_back(log_path.substr(0, log_path.size() - std::string("_agents.log").size()) +
+                     fmt("_aircraft_%03u.%u.trace.csv", id, incarnation));
+    }
     AgentSlot& slot = agents[id];
     slot.process = std::make_unique<ChildProcess>(args, log_path);
     slot.incarnation = incarnation;
@@ -201,8 +207,10 @@ class Supervisor {
         if (!slot.process->running() || !slot.process->poll()) continue;
         const ExitStatus st = *slot.process->status();
         if (collector.has_ended(id) || !sim.running()) continue;
-        log(fmt("simulation %d: agent of aircraft %u (pid %d) ended while its aircraft flies: %s; it holds speed, "
-                "replacement %u starting", index, id, slot.process->pid(), st.describe().c_str(), slot.incarnation + 1));
+        const bool flying = collector.is_active(id);
+        log(fmt("simulation %d: agent of aircraft %u (pid %d) ended %s: %s; %sreplacement %u starting", index, id,
+                slot.process->pid(), flying ? "while its aircraft flies" : "before its aircraft entered",
+                st.describe().c_str(), flying ? "it holds speed, " : "", slot.incarnation + 1));
         publish_roster(id, run_id, 0, slot.incarnation);
         launch_agent(id, slot.incarnation + 1, seed, run_id, stem + "_agents.log", agents);
         ++replacements_;
@@ -225,8 +233,12 @@ class Supervisor {
       waiter_.wait(std::chrono::milliseconds(20));
     }
 
-    // Agents end by themselves on RUN_FINISHED; stop any that do not.
+    // The simulator and the agents end by themselves on RUN_FINISHED; stop
+    // any that do not.
     const auto grace = Clock::now() + std::chrono::seconds(5);
+    while (sim.running() && !sim.poll() && Clock::now() < grace && !stop_.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     for (auto& [id, slot] : agents) {
       while (slot.process->running() && !slot.process->poll() && Clock::now() < grace) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -33,6 +33,7 @@ struct SupervisorOptions {
   std::string sim_binary;          // default: next to the supervisor's own build
   std::string agent_binary;
   bool sim_stats = false;          // each airspace_sim writes logs/sim_NNNN_stats.json
+  bool agent_traces = false;       // each agent writes logs/sim_NNNN_aircraft_MMM.trace.csv
   bool quiet = false;
 };
 

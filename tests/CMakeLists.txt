@@ -17,6 +17,15 @@ add_executable(atc_unit_tests
   idl/round_trip_test.cc
 )
 target_link_libraries(atc_unit_tests PRIVATE atc_airspace atc_doda atc_msg GTest::gtest_main atc_warnings)
+
+# Unit tests of the runtime's parts (DDS types, no entities).
+add_executable(atc_runtime_unit_tests
+  runtime/inbox_test.cc
+  runtime/supervisor_parts_test.cc
+)
+target_include_directories(atc_runtime_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(atc_runtime_unit_tests PRIVATE atc_supervisor atc_agent atc_sim_parts GTest::gtest_main atc_warnings)
+gtest_discover_tests(atc_runtime_unit_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(atc_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line behaviour of the executables, as a user meets it.
@@ -24,3 +33,9 @@ add_test(NAME cli.runner_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/
          $<TARGET_FILE:atc_run>)
 add_test(NAME cli.runner_repeatable COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_repeatable_test.sh
          $<TARGET_FILE:atc_run>)
+
+# Multi-process tests: real processes over real DDS, one domain id each.
+foreach(_t lockstep_equals_inprocess noise_profile kill_agent sigterm bad_config)
+  add_test(NAME runtime.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/${_t}_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(runtime.${_t} PROPERTIES TIMEOUT 300 LABELS runtime)
+endforeach()

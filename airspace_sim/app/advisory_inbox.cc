@@ -7,7 +7,9 @@
 namespace atc {
 
 void AdvisoryInbox::set_agent(AircraftId id, std::uint32_t pid, std::uint32_t incarnation) {
-  roster_[id] = {pid, incarnation};
+  const auto it = roster_.find(id);
+  const bool same = it != roster_.end() && it->second.pid == pid && it->second.incarnation == incarnation;
+  if (!same) roster_[id] = {pid, incarnation, false};
   std::vector<std::pair<msg::SpeedAdvisory, std::uint16_t>> again;
   again.swap(held_);
   for (const auto& [a, writer] : again) offer(a, writer);
@@ -52,15 +54,21 @@ std::string AdvisoryInbox::offer(const msg::SpeedAdvisory& a, std::uint16_t writ
   }
   if (accepted_.contains(a.aircraft_id())) return reject("second advisory for the same step");
   accepted_.emplace(a.aircraft_id(), a);
+  if (auto it = roster_.find(a.aircraft_id()); it != roster_.end()) it->second.answered = true;
   return "";
+}
+
+bool AdvisoryInbox::waits_for(AircraftId id) const {
+  const auto agent = roster_.find(id);
+  if (agent == roster_.end()) return true;  // its first agent is being started
+  const Agent& a = agent->second;
+  return a.pid != 0 && (a.incarnation == 0 || a.answered);
 }
 
 std::vector<AircraftId> AdvisoryInbox::awaited() const {
   std::vector<AircraftId> out;
   for (AircraftId id : active_) {
-    const auto agent = roster_.find(id);
-    const bool has_agent = agent == roster_.end() || agent->second.pid != 0;
-    if (has_agent && !accepted_.contains(id)) out.push_back(id);
+    if (waits_for(id) && !accepted_.contains(id)) out.push_back(id);
   }
   return out;
 }

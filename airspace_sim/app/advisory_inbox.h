@@ -24,7 +24,9 @@ class AdvisoryInbox final {
   AdvisoryInbox(std::uint64_t run_id, bool use_roster) : run_id_(run_id), use_roster_(use_roster) {}
 
   /// The agent process answering for `id`; pid 0 means none (its aircraft
-  /// holds speed and is not waited for). Advisories held back because the
+  /// holds speed and is not waited for). A replacement (incarnation > 0) is
+  /// waited for only once it has answered: until then its aircraft holds
+  /// speed and the simulation goes on. Advisories held back because the
   /// roster did not know the aircraft yet are re-offered.
   void set_agent(AircraftId id, std::uint32_t pid, std::uint32_t incarnation);
 
@@ -54,7 +56,9 @@ class AdvisoryInbox final {
   struct Agent {
     std::uint32_t pid;
     std::uint32_t incarnation;
+    bool answered = false;  // has had an advisory accepted
   };
+  bool waits_for(AircraftId id) const;
   std::string judge(const msg::SpeedAdvisory& a, std::uint16_t writer_pid16) const;
   std::string reject(const std::string& reason);
 

@@ -9,6 +9,7 @@
 #include "airspace_sim/app/sim_process.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
+#include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
 
 namespace {
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
-    return atc::run_airspace_sim(o, g_stop);
+    atc::wire::exit_without_goodbye(atc::run_airspace_sim(o, g_stop));
   } catch (const atc::ScenarioError& e) {
     atc::log_line("airspace_sim", e.what());
     return 2;

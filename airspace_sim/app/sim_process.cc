@@ -236,8 +236,10 @@ class SimProcess {
 }  // namespace
 
 int run_airspace_sim(const SimOptions& options, const std::atomic<bool>& stop) {
-  SimProcess sim(options, stop);
-  return sim.run();
+  // Never destroyed: the process ends through wire::exit_without_goodbye,
+  // which must not delete the participant (see there).
+  auto* sim = new SimProcess(options, stop);
+  return sim->run();
 }
 
 }  // namespace atc

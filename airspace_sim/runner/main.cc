@@ -17,6 +17,7 @@
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/progress_bar.h"
 #include "doda/catalog/policy_catalog.h"
+#include "idl/wire/qos_profile.h"
 
 namespace {
 
@@ -30,6 +31,7 @@ struct Options {
   std::uint64_t seed = 1;
   int jobs = 0;
   std::string out_dir;
+  std::string qos;  // resolved QoS profile: its state-reader properties set the surveillance model
   bool record_tracks = false;
   bool quiet = false;
 };
@@ -44,8 +46,9 @@ int run(const Options& opt) {
   atc::EpisodeConfig config;
   config.record_tracks = opt.record_tracks;
   config.observation = policy.observation;
+  config.surveillance = atc::wire::surveillance_from_profile(opt.qos);
   atc::RunDescription run{"atc_run", opt.policy.name, policy.details,
-                          atc::describe(config.surveillance), opt.seed, opt.simulations};
+                          atc::describe(config.surveillance) + " (QoS " + opt.qos + ")", opt.seed, opt.simulations};
 
   std::vector<atc::SimulationResult> results(static_cast<std::size_t>(opt.simulations));
   std::vector<std::string> errors(results.size());
@@ -104,6 +107,9 @@ int main(int argc, char** argv) {
   app.add_option("--seed", opt.seed, "Seed of the first simulation; simulation i uses seed + i");
   app.add_option("--jobs", opt.jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 256));
   app.add_option("--out", opt.out_dir, "Output directory (created; files in it are replaced atomically)")->required();
+  std::string qos;
+  app.add_option("--qos", qos, std::string("QoS profile whose surveillance properties apply (default $") +
+                                   atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   app.add_flag("--record-tracks", opt.record_tracks, "Also write tracks.csv (positions every step)");
   app.add_flag("--quiet", opt.quiet, "No progress bar");
   try {
@@ -111,6 +117,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  opt.qos = atc::wire::resolve_qos_profile(qos);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {

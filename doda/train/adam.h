@@ -34,6 +34,8 @@ class Adam final {
   }
 
   long steps() const { return t_; }
+  /// Changes the step size (annealing); the moment estimates are kept.
+  void set_learning_rate(double lr) { config_.learning_rate = lr; }
 
  private:
   AdamConfig config_;

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("--window", c.rolling_window, "Rolling-mean window that selects the best model")->check(CLI::Range(1, 100000));
   app.add_option("--time-limit", c.time_limit_s, "Stop after this many seconds (0 = no limit)");
   app.add_option("--lr", c.ppo.adam.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
+  app.add_option("--lr-final", c.final_learning_rate, "Anneal the learning rate linearly to this (default: constant)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--minibatch", c.ppo.minibatch, "PPO minibatch")->check(CLI::Range(8, 1 << 20));
   app.add_option("--epochs", c.ppo.epochs, "PPO epochs per update")->check(CLI::Range(1, 100));
   app.add_option("--entropy", c.ppo.entropy_coef, "Entropy coefficient")->check(CLI::NonNegativeNumber);

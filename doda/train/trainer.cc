@@ -38,7 +38,9 @@ nn::ModelInfo model_info(const TrainConfig& c, const Sector& sector, long episod
   info.rolling_window = c.rolling_window;
   info.threads = c.threads;
   info.source_revision = c.source_revision;
-  info.notes = "PPO: lr " + fmt("%g", c.ppo.adam.learning_rate) + ", clip " + fmt("%g", c.ppo.clip) + ", minibatch " +
+ info.notes = "PPO: lr " + fmt("%g", c.ppo.adam.learning_rate) +
+               (c.final_learning_rate >= 0.0 ? fmt(" -> %g", c.final_learning_rate) : std::string()) + ", gamma " +
+               fmt("%g", c.ppo.gamma) + ", entropy " + fmt("%g", c.ppo.entropy_coef) + ", clip " + fmt("%g", c.ppo.clip) + ", minibatch " +
                std::to_string(c.ppo.minibatch) + ", epochs " + std::to_string(c.ppo.epochs) + ", episodes/update " +
                std::to_string(c.episodes_per_update);
   return info;
@@ -81,6 +83,7 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
   cj["rolling_window"] = c.rolling_window;
   cj["init_model"] = c.init_model;
   cj["source_revision"] = c.source_revision;
+  cj["final_learning_rate"] = c.final_learning_rate;
   cj["ppo"] = {{"learning_rate", c.ppo.adam.learning_rate}, {"clip", c.ppo.clip}, {"entropy_coef", c.ppo.entropy_coef},
                {"value_coef", c.ppo.value_coef}, {"minibatch", c.ppo.minibatch}, {"epochs", c.ppo.epochs},
                {"gamma", c.ppo.gamma}, {"lambda", c.ppo.lambda}, {"max_grad_norm", c.ppo.max_grad_norm},
@@ -118,6 +121,10 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
     std::vector<Transition> transitions;
     for (Episode& ep : batch) {
       for (Transition& t : ep.transitions) transitions.push_back(std::move(t));
+    }
+    if (c.final_learning_rate >= 0.0) {
+      const double done = static_cast<double>(episode) / static_cast<double>(c.episodes);
+      adam.set_learning_rate(c.ppo.adam.learning_rate + (c.final_learning_rate - c.ppo.adam.learning_rate) * done);
     }
     const UpdateStats st = ppo_update(c.ppo, transitions, params, adam, c.seed, update, c.threads);
 

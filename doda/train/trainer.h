@@ -28,6 +28,7 @@ struct TrainConfig {
   int threads = 2;
   int rolling_window = 150;
   double time_limit_s = 0.0;               // 0 = none; otherwise stop after the update that passes it
+  double final_learning_rate = -1.0;       // < 0: constant; else linear from ppo.adam.learning_rate to this
   std::string out_dir = "runs/train";
   std::string init_model;                  // optional: continue from this model
   std::string source_revision;

@@ -3,6 +3,9 @@
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace atc::wire {
 
 Node::Node(const NodeOptions& options) : options_(options) {
@@ -61,6 +64,11 @@ bool Waiter::wait(std::chrono::microseconds timeout) {
 }
 
 void Waiter::wake() { guard_.set_trigger_value(true); }
+
+void exit_without_goodbye(int code) {
+  std::fflush(nullptr);
+  std::_Exit(code);
+}
 
 std::uint16_t guid_process_id16(const eprosima::fastrtps::rtps::GUID_t& guid) {
   const auto& v = guid.guidPrefix.value;

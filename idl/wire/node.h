@@ -161,6 +161,17 @@ class Waiter final {
   std::vector<dds::DataReader*> readers_;
 };
 
+/// Ends a short-lived process (agent, simulator) after its writers were
+/// flushed, without deleting its participant. Deleting it sends a goodbye
+/// that makes peers remove the participant on their receive thread, which in
+/// Fast DDS 2.9 races with their lease-check timer and can fail the
+/// assertion `GUID_t::unknown() != remote_participant->m_guid` in
+/// PDP::check_remote_participant_liveliness (seen in about 1 run in 5 with
+/// 30 agents). Without the goodbye, peers drop it when its lease (4 s)
+/// expires, on the timer thread alone. stdio is flushed; the kernel closes
+/// the sockets.
+[[noreturn]] void exit_without_goodbye(int code);
+
 /// The low 16 bits of the process id that Fast DDS 2.9 writes into bytes 4-5
 /// of a participant's GUID prefix (bytes 6-7 are random). Without
 /// DDS-Security this binds a writer to a process as a consistency check, not

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# A bad configuration stops the supervisor with a clear message and exit
+# code 2 before any process is started; every executable has --help.
+source "$(dirname "$0")/lib.sh"
+expect() {  # name pattern args...
+  local name=$1 pattern=$2; shift 2
+  "$SUPERVISOR" --domain 105 --out "$TMP/out_$name" "$@" >"$TMP/$name.out" 2>&1; code=$?
+  if [ "$code" -ne 2 ]; then fail "$name: exit $code"; return; fi
+  grep -qE -- "$pattern" "$TMP/$name.out" && ok "$name: $(grep -E -- "$pattern" "$TMP/$name.out" | head -1 | cut -c1-120)" \
+    || { fail "$name: message"; cat "$TMP/$name.out"; }
+  [ ! -e "$TMP/out_$name/logs/sim_0000.log" ] && ok "$name: nothing started" || fail "$name: a simulation was started"
+}
+printf 'not a model' >"$TMP/bad.model"
+printf '<dds><profiles>' >"$TMP/bad.xml"
+cat >"$TMP/bad.toml" <<'TOML'
+case = "B"
+policy = "hold"
+simulations = 3
+TOML
+expect unknown_case "'Q' is neither a shipped case" --case Q --policy hold
+expect unknown_policy "unknown policy 'greedy'" --case B --policy greedy
+expect bad_density "--density: unknown density" --case B --density extreme --policy hold
+expect bad_model "model file .*bad.model: not a D2MAV-A model file" --case B --policy da+do --model "$TMP/bad.model"
+expect bad_qos "QoS profile .*bad.xml" --case B --policy hold --qos "$TMP/bad.xml"
+expect missing_qos "QoS profile .*nope.xml: no such file" --case B --policy hold --qos "$TMP/nope.xml"
+expect bad_doda "--doda-m: disturbed states must be in" --case B --policy da+do --doda-m 0
+"$SUPERVISOR" --config "$TMP/bad.toml" --out "$TMP/out_toml" >"$TMP/toml.out" 2>&1; code=$?
+[ "$code" -ne 0 ] && grep -q "simulations" "$TMP/toml.out" && ok "unknown key in a config file is named" || fail "config file key: exit $code"
+for exe in "$SUPERVISOR" "$SIM" "$AGENT" "$RUNNER" "$BUILD/doda/atc_train"; do
+  "$exe" --help >"$TMP/help" 2>&1 && grep -q "Usage" "$TMP/help" && ok "$(basename "$exe") --help" || fail "$(basename "$exe") --help"
+done
+finish

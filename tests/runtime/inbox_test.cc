@@ -1,0 +1,131 @@
+// The checks samples go through before anything is applied: advisories at
+// airspace_sim (AdvisoryInbox), states at the agents (StateInbox).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "aircraft_agent/state_inbox.h"
+#include "airspace_sim/app/advisory_inbox.h"
+#include "airspace_sim/world/world.h"
+#include "idl/wire/mapping.h"
+#include "../core/test_sectors.h"
+
+namespace atc {
+namespace {
+
+msg::SpeedAdvisory advisory(AircraftId id, std::int64_t step, std::uint32_t pid, std::uint32_t incarnation = 0) {
+  msg::SpeedAdvisory a;
+  a.aircraft_id(id);
+  a.run_id(7);
+  a.step(step);
+  a.action(msg::SpeedAction::SPEED_UP);
+  a.share_slow_down(0.2f);
+  a.share_hold(0.2f);
+  a.share_speed_up(0.6f);
+  a.agent_pid(pid);
+  a.agent_incarnation(incarnation);
+  return a;
+}
+
+class AdvisoryInboxTest : public ::testing::Test {
+ protected:
+  AdvisoryInboxTest() : inbox(7, true) {
+    inbox.set_agent(1, 1001, 0);
+    inbox.set_agent(2, 1002, 0);
+    const std::vector<AircraftId> active{1, 2};
+    inbox.begin_step(5, active);
+  }
+  AdvisoryInbox inbox;
+};
+
+TEST_F(AdvisoryInboxTest, AcceptsTheListedAgentsAdvisoryForTheCurrentStep) {
+  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1001), "");
+  EXPECT_FALSE(inbox.complete());
+  EXPECT_EQ(inbox.awaited(), std::vector<AircraftId>{2});
+  EXPECT_EQ(inbox.offer(advisory(2, 5, 1002), 1002), "");
+  EXPECT_TRUE(inbox.complete());
+  ASSERT_NE(inbox.advisory(1), nullptr);
+  EXPECT_EQ(inbox.advisory(1)->action(), msg::SpeedAction::SPEED_UP);
+  EXPECT_EQ(inbox.rejected(), 0);
+}
+
+TEST_F(AdvisoryInboxTest, RejectsAndCountsEveryKindOfBadAdvisory) {
+  msg::SpeedAdvisory nan = advisory(1, 5, 1001);
+  nan.share_hold(std::nanf(""));
+  msg::SpeedAdvisory garbage = advisory(1, 5, 1001);
+  garbage.action(static_cast<msg::SpeedAction>(77));
+  msg::SpeedAdvisory other_run = advisory(1, 5, 1001);
+  other_run.run_id(8);
+  EXPECT_NE(inbox.offer(nan, 1001).find("share"), std::string::npos);
+  EXPECT_NE(inbox.offer(garbage, 1001).find("enumeration"), std::string::npos);
+  EXPECT_NE(inbox.offer(other_run, 1001).find("another run"), std::string::npos);
+  EXPECT_NE(inbox.offer(advisory(1, 4, 1001), 1001).find("stale"), std::string::npos);
+  EXPECT_NE(inbox.offer(advisory(9, 5, 1001), 1001).find("not active"), std::string::npos);
+  // Agent 1001 speaking for aircraft 2; a foreign process claiming 1001's pid.
+  EXPECT_NE(inbox.offer(advisory(2, 5, 1001), 1001).find("not the agent"), std::string::npos);
+  EXPECT_NE(inbox.offer(advisory(1, 5, 1001), 4242).find("not the agent"), std::string::npos);
+  EXPECT_EQ(inbox.rejected(), 7);
+  EXPECT_EQ(inbox.advisory(1), nullptr);
+  EXPECT_EQ(inbox.advisory(2), nullptr);
+  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1001), "");  // the real one still counts
+  EXPECT_NE(inbox.offer(advisory(1, 5, 1001), 1001).find("second"), std::string::npos);
+}
+
+TEST_F(AdvisoryInboxTest, ADeadAgentsAircraftIsNotWaitedForAndItsReplacementTakesOver) {
+  inbox.set_agent(2, 0, 0);  // the supervisor saw it die
+  EXPECT_EQ(inbox.without_agent(), std::vector<AircraftId>{2});
+  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1001), "");
+  EXPECT_TRUE(inbox.complete());
+  inbox.set_agent(2, 2002, 1);
+  EXPECT_TRUE(inbox.complete());  // a starting replacement is not waited for: its aircraft holds
+  EXPECT_NE(inbox.offer(advisory(2, 5, 1002, 0), 1002).find("not the agent"), std::string::npos);
+  EXPECT_EQ(inbox.offer(advisory(2, 5, 2002, 1), 2002), "");
+  const std::vector<AircraftId> active{1, 2};
+  inbox.begin_step(6, active);
+  EXPECT_EQ(inbox.awaited(), (std::vector<AircraftId>{1, 2}));  // it answered once: waited for again
+}
+
+TEST(AdvisoryInbox, AnAdvisoryBeforeTheRosterEntryWaitsForIt) {
+  AdvisoryInbox inbox(7, true);
+  const std::vector<AircraftId> active{3};
+  inbox.begin_step(0, active);
+  EXPECT_EQ(inbox.offer(advisory(3, 0, 3003), 3003), "");
+  EXPECT_EQ(inbox.advisory(3), nullptr);
+  inbox.set_agent(3, 3003, 0);
+  EXPECT_NE(inbox.advisory(3), nullptr);
+  EXPECT_TRUE(inbox.complete());
+}
+
+TEST(StateInbox, RejectsBadStatesAndReportsCompleteSteps) {
+  auto sector = testing::shipped("B");
+  World world(sector, 3);
+  StateInbox inbox(*sector, 7);
+  const std::vector<TrackReport> truth = world.truth_reports();
+  std::vector<std::uint32_t> ids;
+  for (const TrackReport& r : truth) ids.push_back(r.id);
+  msg::AircraftState nan = wire::to_msg(truth[0], *sector, 7);
+  nan.tas_mps(std::nan(""));
+  msg::AircraftState off_route = wire::to_msg(truth[0], *sector, 7);
+  off_route.x_m(off_route.x_m() + 5000.0);
+  msg::AircraftState bad_route = wire::to_msg(truth[0], *sector, 7);
+  bad_route.route_index(9);
+  EXPECT_NE(inbox.offer(nan), "");
+  EXPECT_NE(inbox.offer(off_route), "");
+  EXPECT_NE(inbox.offer(bad_route), "");
+  EXPECT_NE(inbox.offer(wire::to_msg(truth[0], *sector, 8)), "");  // another run
+  EXPECT_EQ(inbox.rejected(), 4);
+  EXPECT_FALSE(inbox.complete(0, ids));
+  for (const TrackReport& r : truth) EXPECT_EQ(inbox.offer(wire::to_msg(r, *sector, 7)), "");
+  EXPECT_TRUE(inbox.complete(0, ids));
+  const auto steps = inbox.take_steps(-1, 0);
+  ASSERT_EQ(steps.size(), 1u);
+  ASSERT_EQ(steps[0].second.size(), truth.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) {  // bit-exact through the wire type
+    EXPECT_EQ(steps[0].second[i].position_m, truth[i].position_m);
+    EXPECT_EQ(steps[0].second[i].tas_mps, truth[i].tas_mps);
+    EXPECT_EQ(steps[0].second[i].along_track_m, truth[i].along_track_m);
+  }
+}
+
+}  // namespace
+}  // namespace atc

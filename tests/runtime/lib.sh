@@ -1,0 +1,31 @@
+# Helpers for the multi-process tests: real processes over real DDS, each
+# test on its own domain id; everything a test starts is stopped by PID, and
+# its temp dir removed, also on failure.
+set -u
+BUILD=$1
+SUPERVISOR=$BUILD/supervisor/supervisor
+RUNNER=$BUILD/airspace_sim/atc_run
+SIM=$BUILD/airspace_sim/airspace_sim
+AGENT=$BUILD/aircraft_agent/aircraft_agent
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/atc-runtime-test.XXXXXX")
+STARTED_PIDS=()
+cleanup() {
+  for p in "${STARTED_PIDS[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  sleep 0.5
+  for p in "${STARTED_PIDS[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  rm -rf "$TMP"
+}
+trap cleanup EXIT
+FAILURES=0
+fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
+ok() { echo "ok   $*"; }
+finish() {
+  if [ "$FAILURES" -ne 0 ]; then echo "$FAILURES failure(s)"; exit 1; fi
+  echo "all passed"
+}
+# Result files without their "# " header lines (which name the tool).
+body() { grep -v '^#' "$1"; }
+# The project's processes still running on DDS domain $1 (every process of
+# a run gets --domain on its command line).
+leftovers() { pgrep -f -- "--domain $1( |$)" | while read -r p; do
+  tr '\0' ' ' </proc/"$p"/cmdline 2>/dev/null | grep -qE '(airspace_sim|aircraft_agent|supervisor) ' && echo "$p"; done; }

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# A 30-aircraft lockstep run of case B with DA+DO and the shipped model
+# completes with one aircraft_agent process per aircraft and equals the
+# in-process runner's result aircraft by aircraft.
+source "$(dirname "$0")/lib.sh"
+DOMAIN=101
+"$SUPERVISOR" --case B --policy da+do --sims 1 --seed 3 --domain $DOMAIN --out "$TMP/dist" --quiet >"$TMP/sup.out" 2>&1 \
+  || { fail "supervisor exit $?"; cat "$TMP/sup.out"; }
+"$RUNNER" --case B --policy da+do --sims 1 --seed 3 --out "$TMP/inproc" --quiet >/dev/null || fail "atc_run failed"
+for f in simulations.csv aircraft.csv separation_violations.log; do
+  if diff <(body "$TMP/dist/$f") <(body "$TMP/inproc/$f") >"$TMP/diff"; then ok "$f equal"; else fail "$f differs:"; head "$TMP/diff"; fi
+done
+agents=$(grep -c 'started (pid' "$TMP/dist/logs/sim_0000_agents.log")
+pids=$(grep -o 'started (pid [0-9]*' "$TMP/dist/logs/sim_0000_agents.log" | sort -u | wc -l)
+aircraft=$(body "$TMP/dist/aircraft.csv" | tail -n +2 | wc -l)
+[ "$aircraft" -eq 30 ] && ok "30 aircraft flown" || fail "$aircraft aircraft flown"
+[ "$agents" -eq 30 ] && [ "$pids" -eq 30 ] && ok "30 agent processes, 30 distinct pids" || fail "$agents agent starts, $pids pids"
+grep -q "agent processes started: 30 (replacements: 0)" "$TMP/sup.out" && ok "supervisor counted 30" || fail "supervisor count: $(grep 'agent processes' "$TMP/sup.out")"
+[ -z "$(leftovers $DOMAIN)" ] && ok "no process left" || fail "processes left: $(leftovers $DOMAIN)"
+finish

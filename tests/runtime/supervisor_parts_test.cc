@@ -1,0 +1,110 @@
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include "airspace_sim/episode/episode.h"
+#include "airspace_sim/policy/baseline_policies.h"
+#include "idl/wire/mapping.h"
+#include "supervisor/child_process.h"
+#include "supervisor/launch_plan.h"
+#include "supervisor/result_collector.h"
+#include "../core/test_sectors.h"
+
+namespace atc {
+namespace {
+
+TEST(LaunchPlan, StartsTheFirstAircraftAtOnceAndOthersAheadOfTheirSpawn) {
+  std::vector<SpawnEvent> schedule{{0, 0, 0}, {0, 1, 1}, {200, 0, 2}, {400, 1, 3}, {1000, 0, 4}};
+  LaunchPlan plan(schedule, 12.0, 2.0, 2);
+  EXPECT_EQ(plan.due(0.0, 0), (std::vector<AircraftId>{0, 1}));
+  // Simulated time runs 10 s per wall second: 2 s ahead = 20 s of sim time.
+  plan.observe_clock(0.0, 0.0);
+  plan.observe_clock(12.0, 1.2);
+  EXPECT_NEAR(plan.rate(), 10.0, 1e-9);
+  EXPECT_TRUE(plan.due(12.0, 0).empty());
+  EXPECT_EQ(plan.due(181.0, 0), std::vector<AircraftId>{2});
+  // Fast lockstep: rate 1000 would reach everything, but only 2 may wait.
+  plan.observe_clock(1212.0, 2.4);
+  plan.observe_clock(2412.0, 3.6);
+  EXPECT_EQ(plan.due(200.0, 1), std::vector<AircraftId>{3});
+  EXPECT_TRUE(plan.due(200.0, 2).empty());
+  EXPECT_EQ(plan.due(400.0, 0), std::vector<AircraftId>{4});
+  EXPECT_TRUE(plan.all_launched());
+}
+
+// A world's lifecycle and separation events, turned into samples, give the
+// collector exactly the in-process result.
+TEST(ResultCollector, EventsFromTheWireRebuildTheInProcessResult) {
+  auto sector = testing::shipped("B");
+  HoldPolicy hold;
+  const SimulationResult direct = run_simulation(sector, 11, 0, hold, EpisodeConfig{});
+  ASSERT_GT(direct.los_events, 0);
+
+  ResultCollector collector(5);
+  World world(sector, 11);
+  for (const AircraftState& a : world.active()) {
+    collector.on_lifecycle(wire::lifecycle_msg(a, msg::LifecycleEvent::SPAWNED, 0, 0.0, 5));
+  }
+  msg::AircraftLifecycle foreign = wire::lifecycle_msg(world.active().front(), msg::LifecycleEvent::EXITED, 0, 1.0, 6);
+  EXPECT_FALSE(collector.on_lifecycle(foreign));  // another run: ignored
+  while (!world.finished()) {
+    const StepEvents e = world.advance();
+    const auto find = [&](AircraftId id) -> const AircraftState& {
+      if (const AircraftState* a = world.find_active(id)) return *a;
+      for (const AircraftState& a : world.ended()) {
+        if (a.id == id) return a;
+      }
+      throw std::logic_error("unknown");
+    };
+    for (AircraftId id : e.spawned) {
+      collector.on_lifecycle(wire::lifecycle_msg(find(id), msg::LifecycleEvent::SPAWNED, 0, find(id).spawn_t_s, 5));
+    }
+    for (const SeparationEvent& s : e.separation_losses) collector.on_separation(wire::to_msg(s, *sector, 5));
+    for (AircraftId id : e.lost) {
+      collector.on_lifecycle(wire::lifecycle_msg(find(id), msg::LifecycleEvent::LOST_SEPARATION, 0, find(id).end_t_s, 5));
+    }
+    for (AircraftId id : e.exited) {
+      collector.on_lifecycle(wire::lifecycle_msg(find(id), msg::LifecycleEvent::EXITED, 0, find(id).end_t_s, 5));
+    }
+  }
+  EXPECT_FALSE(collector.finished());  // no final clock yet
+  msg::SimClock final_clock;
+  final_clock.run_id(5);
+  final_clock.step(world.step());
+  final_clock.t_s(world.t_s());
+  final_clock.phase(msg::RunPhase::RUN_FINISHED);
+  collector.on_clock(final_clock);
+  ASSERT_TRUE(collector.finished());
+  const SimulationResult wire_result = collector.result(0, 11);
+  EXPECT_EQ(wire_result.score, direct.score);
+  EXPECT_EQ(wire_result.los_events, direct.los_events);
+  EXPECT_EQ(wire_result.mean_flight_time_s, direct.mean_flight_time_s);  // bit-equal
+  EXPECT_EQ(wire_result.steps, direct.steps);
+  ASSERT_EQ(wire_result.outcomes.size(), direct.outcomes.size());
+  for (std::size_t i = 0; i < direct.outcomes.size(); ++i) {
+    EXPECT_EQ(wire_result.outcomes[i].id, direct.outcomes[i].id);
+    EXPECT_EQ(wire_result.outcomes[i].status, direct.outcomes[i].status);
+    EXPECT_EQ(wire_result.outcomes[i].end_t_s, direct.outcomes[i].end_t_s);
+  }
+  ASSERT_EQ(wire_result.violations.size(), direct.violations.size());
+  EXPECT_EQ(wire_result.violations[0].loss.position_a_m, direct.violations[0].loss.position_a_m);
+}
+
+TEST(ChildProcess, ReportsExitCodesAndSignalsAndStopsByPid) {
+  const std::string log = ::testing::TempDir() + "/child.log";
+  ChildProcess ok({"/bin/sh", "-c", "echo hello"}, log);
+  ChildProcess fails({"/bin/sh", "-c", "exit 3"}, log);
+  ChildProcess sleeper({"/bin/sleep", "30"}, log);
+  while (!ok.poll() || !fails.poll()) {
+  }
+  EXPECT_TRUE(ok.status()->ok());
+  EXPECT_EQ(fails.status()->code, 3);
+  EXPECT_TRUE(sleeper.running());
+  sleeper.stop(std::chrono::milliseconds(500));
+  EXPECT_FALSE(sleeper.running());
+  EXPECT_EQ(sleeper.status()->signal, SIGTERM);
+  EXPECT_THROW(ChildProcess({"/bin/true"}, "/nonexistent/dir/log"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace atc
