@@ -1,6 +1,9 @@
 # The supervisor process: starts and watches the processes of distributed runs.
 add_library(atc_supervisor STATIC child_process.cc launch_plan.cc result_collector.cc supervisor.cc)
-target_link_libraries(atc_supervisor PUBLIC atc_wire atc_cli PRIVATE atc_warnings)
+target_link_libraries(atc_supervisor PUBLIC atc_wire atc_cli PRIVATE nlohmann_json::nlohmann_json atc_warnings)
 
 add_executable(supervisor main.cc)
 target_link_libraries(supervisor PRIVATE atc_supervisor atc_warnings)
+
+add_executable(atc_runtime_bench bench/runtime_bench.cc)
+target_link_libraries(atc_runtime_bench PRIVATE atc_doda nlohmann_json::nlohmann_json atc_warnings)

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -57,9 +58,11 @@ ChildProcess::~ChildProcess() {
 bool ChildProcess::poll() {
   if (status_) return true;
   int st = 0;
-  const pid_t r = ::waitpid(pid_, &st, WNOHANG);
+  struct rusage usage {};
+  const pid_t r = ::wait4(pid_, &st, WNOHANG, &usage);
   if (r == pid_) {
-    status_ = WIFSIGNALED(st) ? ExitStatus{0, WTERMSIG(st)} : ExitStatus{WEXITSTATUS(st), 0};
+    status_ = WIFSIGNALED(st) ? ExitStatus{0, WTERMSIG(st), usage.ru_maxrss}
+                              : ExitStatus{WEXITSTATUS(st), 0, usage.ru_maxrss};
     return true;
   }
   return false;
@@ -79,8 +82,9 @@ void ChildProcess::stop(std::chrono::milliseconds grace) {
   }
   ::kill(pid_, SIGKILL);
   int st = 0;
-  ::waitpid(pid_, &st, 0);
-  status_ = ExitStatus{0, SIGKILL};
+  struct rusage usage {};
+  ::wait4(pid_, &st, 0, &usage);
+  status_ = ExitStatus{0, SIGKILL, usage.ru_maxrss};
 }
 
 }  // namespace atc

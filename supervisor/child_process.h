@@ -18,6 +18,7 @@ namespace atc {
 struct ExitStatus {
   int code = 0;    // exit code, valid when signal == 0
   int signal = 0;  // terminating signal, 0 if it exited
+  long max_rss_kb = 0;  // peak resident set size (getrusage ru_maxrss)
   bool ok() const { return signal == 0 && code == 0; }
   std::string describe() const;
 };

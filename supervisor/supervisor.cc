@@ -1,11 +1,14 @@
 #include "supervisor/supervisor.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <thread>
 
@@ -13,6 +16,7 @@
 #include "airspace_sim/results/run_outputs.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/progress_bar.h"
 #include "idl/wire/node.h"
@@ -233,12 +237,10 @@ class Supervisor {
       waiter_.wait(std::chrono::milliseconds(20));
     }
 
-    // The simulator and the agents end by themselves on RUN_FINISHED; stop
-    // any that do not.
+    // The result is in hand: the simulator may stop lingering. The agents end
+    // by themselves on RUN_FINISHED; stop any that do not.
+    if (collector.finished()) sim.signal(SIGTERM);
     const auto grace = Clock::now() + std::chrono::seconds(5);
-    while (sim.running() && !sim.poll() && Clock::now() < grace && !stop_.load()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
     for (auto& [id, slot] : agents) {
       while (slot.process->running() && !slot.process->poll() && Clock::now() < grace) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -246,12 +248,28 @@ class Supervisor {
       slot.process->stop();
     }
     sim.stop();
+    if (o_.sim_stats) write_agent_stats(stem + "_agents_stats.json", agents, sim);
     if (stop_.load()) return std::nullopt;
     if (!collector.finished() || collector.aborted()) {
       log(fmt("simulation %d: airspace_sim %s before the simulation finished", index, sim.status()->describe().c_str()));
       return std::nullopt;
     }
     return collector.result(index, seed);
+  }
+
+  /// Peak RSS of every agent process of a simulation, and the simulator's.
+  static void write_agent_stats(const std::string& path, const std::map<AircraftId, AgentSlot>& agents,
+                                const ChildProcess& sim) {
+    std::vector<long> rss;
+    for (const auto& [id, slot] : agents) {
+      if (slot.process->status()) rss.push_back(slot.process->status()->max_rss_kb);
+    }
+    std::sort(rss.begin(), rss.end());
+    nlohmann::ordered_json j;
+    j["agents"] = rss.size();
+    j["agent_peak_rss_kb"] = {{"median", rss.empty() ? 0 : rss[rss.size() / 2]}, {"max", rss.empty() ? 0 : rss.back()}};
+    j["sim_peak_rss_kb"] = sim.status() ? sim.status()->max_rss_kb : 0;
+    write_file_atomically(path, j.dump(2) + "\n");
   }
 
   const SupervisorOptions& o_;

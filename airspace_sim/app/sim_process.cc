@@ -59,13 +59,14 @@ class SimProcess {
         ", " + (o_.realtime ? "real time x" + std::to_string(o_.time_scale) : std::string("lockstep")));
     for (const AircraftState& a : world_.active()) publish_lifecycle(a, msg::LifecycleEvent::SPAWNED, 0, 0.0);
     while (!world_.finished() && !stop_.load()) step();
-    publish_clock(stop_.load() ? msg::RunPhase::RUN_ABORTED : msg::RunPhase::RUN_FINISHED);
-    linger();
+    const bool finished = world_.finished();
+    publish_clock(finished ? msg::RunPhase::RUN_FINISHED : msg::RunPhase::RUN_ABORTED);
     write_stats();
-    log("run " + std::to_string(o_.run_id) + (stop_.load() ? " stopped" : " finished") + " after " +
+    log("run " + std::to_string(o_.run_id) + (finished ? " finished" : " stopped") + " after " +
         std::to_string(world_.step()) + " steps; advisories rejected " + std::to_string(inbox_.rejected()) +
         ", holds forced " + std::to_string(holds_forced_));
-    return stop_.load() ? 130 : 0;
+    linger();
+    return finished ? 0 : 130;
   }
 
  private:
@@ -92,6 +93,7 @@ class SimProcess {
     }
     if (o_.realtime) std::this_thread::sleep_until(start + step_period());
     step_wall_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+    step_active_.push_back(static_cast<int>(active_.size()));
     publish_events(world_.advance());
   }
 
@@ -186,9 +188,20 @@ class SimProcess {
     }
   }
 
+  /// Keeps the writers alive until every reader acknowledged the last
+  /// samples, or linger_s passed, or a stop signal came (the supervisor ends
+  /// it once it holds the result). Agents that already left stay matched
+  /// until their lease expires and never acknowledge, hence the signal.
   void linger() {
-    const eprosima::fastrtps::Duration_t t(o_.linger_s);
-    for (auto* w : {lifecycle_.raw(), separation_.raw(), clock_.raw()}) w->wait_for_acknowledgments(t);
+    const auto until = Clock::now() + std::chrono::duration<double>(o_.linger_s);
+    const eprosima::fastrtps::Duration_t slice(0.05);
+    while (Clock::now() < until && !stop_.load()) {
+      bool all = true;
+      for (auto* w : {lifecycle_.raw(), separation_.raw(), clock_.raw()}) {
+        all = w->wait_for_acknowledgments(slice) == ReturnCode_t::RETCODE_OK && all;
+      }
+      if (all) return;
+    }
   }
 
   void write_stats() const {
@@ -204,6 +217,15 @@ class SimProcess {
     double total = 0;
     for (double v : step_wall_us_) total += v;
     j["step_wall_us_mean"] = step_wall_us_.empty() ? 0.0 : total / static_cast<double>(step_wall_us_.size());
+    // Step time with the most aircraft in the air (benchmarks of N processes).
+    const int most = step_active_.empty() ? 0 : *std::max_element(step_active_.begin(), step_active_.end());
+    std::vector<double> at_most;
+    for (std::size_t i = 0; i < step_active_.size(); ++i) {
+      if (step_active_[i] == most) at_most.push_back(step_wall_us_[i]);
+    }
+    j["max_active"] = most;
+    j["steps_at_max_active"] = at_most.size();
+    j["step_wall_us_at_max_active"] = {{"p50", percentile(at_most, 0.5)}, {"p90", percentile(at_most, 0.9)}};
     j["advisories_rejected"] = inbox_.rejected();
     j["holds_forced"] = holds_forced_;
     eprosima::fastdds::dds::RequestedDeadlineMissedStatus missed;
@@ -231,6 +253,7 @@ class SimProcess {
   std::set<std::pair<AircraftId, std::string>> logged_rejections_;
   std::vector<double> round_trip_us_;
   std::vector<double> step_wall_us_;
+  std::vector<int> step_active_;
 };
 
 }  // namespace

@@ -277,10 +277,12 @@ Scenario load_scenario(const std::string& name_or_path) {
   if (key.rfind("steady:", 0) == 0) {
     char* end = nullptr;
     const long n = std::strtol(key.c_str() + 7, &end, 10);
-    if (*end != '\0' || end == key.c_str() + 7) {
-      throw ScenarioError({{"", 0, 0, "case", "steady:N needs a number, got '" + name_or_path + "'"}});
+    double length_nm = 400.0;
+    if (*end == ':') length_nm = std::strtod(end + 1, &end);
+    if (*end != '\0' || n <= 0) {
+      throw ScenarioError({{"", 0, 0, "case", "expected steady:N or steady:N:LEN_NM, got '" + name_or_path + "'"}});
     }
-    return steady_traffic_scenario(static_cast<int>(n));
+    return steady_traffic_scenario(static_cast<int>(n), length_nm);
   }
   if (key.size() == 1 && key[0] >= 'a' && key[0] <= 'z') key = "case_" + key;
   const fs::path shipped = fs::path(scenario_directory()) / (key + ".yaml");

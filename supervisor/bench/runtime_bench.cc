@@ -1,0 +1,141 @@
+// The distributed runtime against the in-process runner, side by side:
+//  1. wall time of one 30-aircraft simulation of case B, in process (one
+//     thread) and distributed in lockstep (supervisor, airspace_sim, one
+//     aircraft_agent per aircraft), for the plain policy and for DA+DO,
+//     rounds interleaved; the ratio;
+//  2. advisory round-trip percentiles (clock out -> advisory accepted) and
+//     the peak RSS of the agent processes;
+//  3. the step time with 10, 50, 100 and 200 aircraft processes in the air
+//     at once (synthetic steady:N sector, plain policy).
+//
+//   runtime_bench [--rounds 2] [--scale 10,50,100,200] [--domain 120]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "airspace_sim/episode/episode.h"
+#include "airspace_sim/scenario/scenario_file.h"
+#include "doda/catalog/policy_catalog.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return nlohmann::json::object();
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+std::string self_dir() { return fs::read_symlink("/proc/self/exe").parent_path().string(); }  // build/supervisor
+
+struct Distributed {
+  double wall_s = 0;
+  nlohmann::json sim_stats, agent_stats;
+  bool ok = false;
+};
+
+Distributed run_distributed(const std::string& args, int domain, const fs::path& out) {
+  fs::remove_all(out);
+  const std::string cmd = self_dir() + "/supervisor " + args + " --sims 1 --domain " + std::to_string(domain) +
+                          " --sim-stats --quiet --out '" + out.string() + "' >'" + out.string() + ".log' 2>&1";
+  const auto t0 = Clock::now();
+  const int rc = std::system(cmd.c_str());
+  Distributed d;
+  d.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  d.ok = rc == 0;
+  d.sim_stats = read_json(out / "logs" / "sim_0000_stats.json");
+  d.agent_stats = read_json(out / "logs" / "sim_0000_agents_stats.json");
+  return d;
+}
+
+double in_process_s(const std::string& policy, std::uint64_t seed) {
+  const auto sector = std::make_shared<const atc::Sector>(atc::load_scenario("B"));
+  atc::PolicyOptions options;
+  options.name = policy;
+  const atc::PolicyBundle bundle = atc::make_policy(options);
+  const auto p = bundle.factory();
+  atc::EpisodeConfig config;
+  config.observation = bundle.observation;
+  const auto t0 = Clock::now();
+  atc::run_simulation(sector, seed, 0, *p, config);
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int rounds = 2, domain = 120;
+  std::vector<int> scale{10, 50, 100, 200};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--rounds" && i + 1 < argc) {
+      rounds = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--domain" && i + 1 < argc) {
+      domain = std::atoi(argv[++i]);
+    } else if (a == "--scale" && i + 1 < argc) {
+      scale.clear();
+      std::stringstream list(argv[++i]);
+      for (std::string n; std::getline(list, n, ',');) scale.push_back(std::stoi(n));
+    } else {
+      std::fprintf(stderr, "usage: runtime_bench [--rounds N] [--scale 10,50,...] [--domain D]\n");
+      return 2;
+    }
+  }
+  const fs::path tmp = fs::temp_directory_path() / ("atc_runtime_bench_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+
+  std::printf("ATC-DODA runtime: one 30-aircraft simulation of case B, in process vs distributed lockstep "
+              "(median of %d interleaved rounds)\n", rounds);
+  std::printf("%-9s %11s %13s %7s | %10s %10s %10s | %12s %12s\n", "policy", "in-proc s", "distributed s", "ratio",
+              "rtt p50 ms", "rtt p90 ms", "rtt p99 ms", "agent RSS MB", "max RSS MB");
+  for (const std::string policy : {"baseline", "da+do"}) {
+    std::vector<double> inproc, dist;
+    Distributed last;
+    for (int r = 0; r < rounds; ++r) {
+      const std::uint64_t seed = 1000 + static_cast<std::uint64_t>(r);
+      inproc.push_back(in_process_s(policy, seed));
+      last = run_distributed("--case B --policy " + policy + " --seed " + std::to_string(seed), domain, tmp / policy);
+      if (!last.ok) std::fprintf(stderr, "distributed run failed, see %s.log\n", (tmp / policy).c_str());
+      dist.push_back(last.wall_s);
+    }
+    const auto ms = [&](const char* q) { return last.sim_stats.value("/round_trip_us"_json_pointer / q, 0.0) / 1e3; };
+    const auto mb = [&](const char* q) {
+      return last.agent_stats.value("/agent_peak_rss_kb"_json_pointer / q, 0.0) / 1024.0;
+    };
+    std::printf("%-9s %11.3f %13.2f %7.1f | %10.2f %10.2f %10.2f | %12.1f %12.1f\n", policy.c_str(), median(inproc),
+                median(dist), median(dist) / median(inproc), ms("p50"), ms("p90"), ms("p99"), mb("median"), mb("max"));
+  }
+
+  std::printf("\nstep time with N aircraft processes in the air at once (steady:N:180 sector, plain policy, lockstep)\n");
+  std::printf("%-8s %10s %16s %16s %14s %12s\n", "N", "in air", "step p50 ms", "step p90 ms", "wall s", "agent RSS MB");
+  for (int n : scale) {
+    const Distributed d = run_distributed("--case steady:" + std::to_string(n) +
+                                              ":180 --policy baseline --seed 1 --launch-lead 5 --max-waiting-agents " +
+                                              std::to_string(n),
+                                          domain, tmp / ("steady_" + std::to_string(n)));
+    const auto& at = d.sim_stats.value("step_wall_us_at_max_active", nlohmann::json::object());
+    std::printf("%-8d %10d %16.2f %16.2f %14.1f %12.1f%s\n", n, d.sim_stats.value("max_active", 0),
+                at.value("p50", 0.0) / 1e3, at.value("p90", 0.0) / 1e3, d.wall_s,
+                d.agent_stats.value("/agent_peak_rss_kb/median"_json_pointer, 0.0) / 1024.0, d.ok ? "" : "  (FAILED)");
+  }
+  std::printf("(in-proc = run_simulation in this process, one thread, model loaded beforehand; distributed = the\n"
+              " supervisor command's wall time, process starts and DDS discovery included. rtt = advisory round\n"
+              " trip seen by airspace_sim. RSS = peak resident set of each aircraft_agent process.)\n");
+  fs::remove_all(tmp);
+  return 0;
+}
