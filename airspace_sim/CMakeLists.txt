@@ -22,6 +22,7 @@ add_library(atc_airspace STATIC
   scenario/synthetic.cc
   scenario/validate.cc
   sector/sector.cc
+  stats/paired_tests.cc
   stats/summary_stats.cc
   surveillance/surveillance_model.cc
   surveillance/traffic_picture.cc
@@ -51,3 +52,9 @@ add_library(atc_sim_parts STATIC app/sim_process.cc app/advisory_inbox.cc)
 target_link_libraries(atc_sim_parts PUBLIC atc_wire atc_cli PRIVATE nlohmann_json::nlohmann_json atc_warnings)
 add_executable(airspace_sim app/main.cc)
 target_link_libraries(airspace_sim PRIVATE atc_sim_parts atc_warnings)
+
+# atc_experiment: grids of runs, tables, paired tests, plots.
+add_executable(atc_experiment experiment/main.cc experiment/experiment_spec.cc experiment/cell_runner.cc
+               experiment/report.cc)
+target_link_libraries(atc_experiment PRIVATE atc_airspace atc_doda atc_cli atc_wire atc_supervisor
+                      yaml-cpp nlohmann_json::nlohmann_json Threads::Threads atc_warnings)

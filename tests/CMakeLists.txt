@@ -8,6 +8,7 @@ add_executable(atc_unit_tests
   core/isa_test.cc
   core/kinematics_test.cc
   core/observation_test.cc
+  core/paired_tests_test.cc
   core/scenario_errors_test.cc
   core/spawn_schedule_test.cc
   core/surveillance_test.cc

@@ -16,143 +16,25 @@
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/synthetic.h"
 #include "airspace_sim/scenario/validate.h"
+#include "airspace_sim/util/yaml_reader.h"
 
 namespace atc {
 namespace {
 
-/// Walks the YAML tree, remembering where each field was so that semantic
-/// errors found later can point at a line.
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  void error(const YAML::Node& at, const std::string& field, const std::string& message) {
-    const YAML::Mark m = at.Mark();
-    diagnostics_.push_back({source_, m.line >= 0 ? m.line + 1 : 0,
-                            m.column >= 0 ? m.column + 1 : 0, field, message});
+void read_point(YamlReader& r, const YAML::Node& map, const std::string& field, const char* key, LatLon& out,
+                bool required) {
+  const YAML::Node n = map[key];
+  const std::string path = YamlReader::join(field, key);
+  if (!n) {
+    if (required) r.error(map, path, "missing (required): {lat_deg: ..., lon_deg: ...}");
+    return;
   }
-  void error_at(const YAML::Mark& m, const std::string& field, const std::string& message) {
-    diagnostics_.push_back({source_, m.line + 1, m.column + 1, field, message});
-  }
+  if (!r.expect_map(n, path, {"lat_deg", "lon_deg"})) return;
+  r.read(n, path, "lat_deg", out.lat_deg, true);
+  r.read(n, path, "lon_deg", out.lon_deg, true);
+}
 
-  /// `node` must be a map whose keys are all in `allowed`.
-  bool expect_map(const YAML::Node& node, const std::string& field,
-                  const std::set<std::string>& allowed) {
-    if (!node.IsMap()) {
-      error(node, field, "expected a mapping of fields");
-      return false;
-    }
-    remember(field, node);
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.contains(key)) {
-        std::string known;
-        for (const std::string& a : allowed) known += (known.empty() ? "" : ", ") + a;
-        error(kv.first, join(field, key), "unknown field (known: " + known + ")");
-      } else {
-        remember(join(field, key), kv.second);
-      }
-    }
-    return true;
-  }
-
-  void read(const YAML::Node& map, const std::string& field, const char* key, double& out,
-            bool required = false) {
-    const YAML::Node n = map[key];
-    const std::string path = join(field, key);
-    if (!n) {
-      if (required) error(map, path, "missing (required)");
-      return;
-    }
-    if (!n.IsScalar()) {
-      error(n, path, "expected a number");
-      return;
-    }
-    const std::string text = n.Scalar();
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
-      error(n, path, "expected a finite number, got '" + text + "'");
-      return;
-    }
-    out = v;
-  }
-
-  void read(const YAML::Node& map, const std::string& field, const char* key, int& out,
-            bool required = false) {
-    double v = out;
-    const std::size_t before = diagnostics_.size();
-    read(map, field, key, v, required);
-    if (diagnostics_.size() != before || !map[key]) return;
-    if (v != std::floor(v) || std::abs(v) > 1e9) {
-      error(map[key], join(field, key), "expected a whole number, got '" + map[key].Scalar() + "'");
-      return;
-    }
-    out = static_cast<int>(v);
-  }
-
-  void read(const YAML::Node& map, const std::string& field, const char* key, std::string& out,
-            bool required = false) {
-    const YAML::Node n = map[key];
-    const std::string path = join(field, key);
-    if (!n) {
-      if (required) error(map, path, "missing (required)");
-      return;
-    }
-    if (!n.IsScalar()) {
-      error(n, path, "expected text");
-      return;
-    }
-    out = n.Scalar();
-  }
-
-  void read_point(const YAML::Node& map, const std::string& field, const char* key, LatLon& out,
-                  bool required) {
-    const YAML::Node n = map[key];
-    const std::string path = join(field, key);
-    if (!n) {
-      if (required) error(map, path, "missing (required): {lat_deg: ..., lon_deg: ...}");
-      return;
-    }
-    if (!expect_map(n, path, {"lat_deg", "lon_deg"})) return;
-    read(n, path, "lat_deg", out.lat_deg, true);
-    read(n, path, "lon_deg", out.lon_deg, true);
-  }
-
-  /// The mark of the longest recorded prefix of `field`.
-  void attach_location(Diagnostic& d) const {
-    std::string f = d.field;
-    while (true) {
-      auto it = marks_.find(f);
-      if (it != marks_.end()) {
-        d.line = it->second.line + 1;
-        d.column = it->second.column + 1;
-        return;
-      }
-      const auto cut = f.find_last_of(".[");
-      if (cut == std::string::npos) return;
-      f.erase(cut);
-    }
-  }
-
-  static std::string join(const std::string& field, const std::string& key) {
-    return field.empty() ? key : field + "." + key;
-  }
-  void remember(const std::string& field, const YAML::Node& n) {
-    if (n.Mark().line >= 0) marks_[field] = n.Mark();
-  }
-
-  const std::string& source() const { return source_; }
-  std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
-
- private:
-  std::string source_;
-  std::vector<Diagnostic> diagnostics_;
-  std::map<std::string, YAML::Mark> marks_;
-};
-
-Scenario from_yaml(const YAML::Node& root, Reader& r) {
+Scenario from_yaml(const YAML::Node& root, YamlReader& r) {
   Scenario s;
   s.source = r.source();
   if (!r.expect_map(root, "", {"name", "description", "routes", "centre", "aircraft", "traffic",
@@ -173,15 +55,15 @@ Scenario from_yaml(const YAML::Node& root, Reader& r) {
       RouteSpec route;
       if (r.expect_map(routes[i], field, {"name", "start", "exit"})) {
         r.read(routes[i], field, "name", route.name, true);
-        r.read_point(routes[i], field, "start", route.start, true);
-        r.read_point(routes[i], field, "exit", route.exit, true);
+        read_point(r, routes[i], field, "start", route.start, true);
+        read_point(r, routes[i], field, "exit", route.exit, true);
       }
       s.routes.push_back(route);
     }
   }
   if (root["centre"]) {
     LatLon c;
-    r.read_point(root, "", "centre", c, true);
+    read_point(r, root, "", "centre", c, true);
     s.centre = c;
   }
   if (const YAML::Node a = root["aircraft"];
@@ -242,7 +124,7 @@ Scenario parse_scenario_yaml(std::string_view text, const std::string& source) {
   } catch (const YAML::Exception& e) {
     throw ScenarioError({{source, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax: " + e.msg}});
   }
-  Reader reader(source);
+  YamlReader reader(source);
   if (!root || root.IsNull()) {
     throw ScenarioError({{source, 0, 0, "", "the file is empty"}});
   }

@@ -1,0 +1,73 @@
+// atc_experiment: runs an experiment file's grid of cells (resumably),
+// then writes its tables, paired comparisons and plots.
+//
+//   atc_experiment results/unseen/experiment.yaml            # writes beside the file
+//   atc_experiment my.yaml --out /tmp/try --jobs 2
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "airspace_sim/experiment/cell_runner.h"
+#include "airspace_sim/experiment/report.h"
+#include "airspace_sim/scenario/scenario_error.h"
+#include "airspace_sim/util/atomic_file.h"
+
+namespace {
+std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: finish nothing half-way; rerun to resume
+extern "C" void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string file, out;
+  int jobs = 0;
+  bool quiet = false, no_plots = false;
+  CLI::App app{"atc_experiment: a grid of cases x densities x surveillance profiles x policies, each cell the same\n"
+               "seeded simulations; tables with 95% CIs, paired tests against the reference policy, plots.\n"
+               "Interrupted runs resume: finished cells are kept, an unfinished cell is run again."};
+  app.add_option("file", file, "Experiment file (YAML, see results/README.md)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", out, "Output directory (default: the experiment file's directory)");
+  app.add_option("--jobs", jobs, "Threads for in-process cells (default: all cores)")->check(CLI::Range(0, 256));
+  app.add_flag("--no-plots", no_plots, "Skip the gnuplot pictures");
+  app.add_flag("--quiet", quiet, "No progress bar");
+  CLI11_PARSE(app, argc, argv);
+  if (out.empty()) out = std::filesystem::path(file).parent_path().string();
+  if (out.empty()) out = ".";
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    const atc::ExperimentSpec spec = atc::load_experiment(file);
+    const std::vector<atc::Cell> cells = spec.cells();
+    atc::CellRunner runner(spec, out, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency()), g_stop);
+    int already = 0;
+    for (const atc::Cell& c : cells) already += runner.finished(c) ? 1 : 0;
+    std::cerr << "atc_experiment " << spec.name << ": " << cells.size() << " cells x " << spec.simulations
+              << " simulations" << (already ? ", " + std::to_string(already) + " finished before" : "") << "\n";
+    atc::ProgressBar bar("simulations", static_cast<long>(cells.size()) * spec.simulations, !quiet);
+    std::vector<atc::CellRecord> records;
+    for (const atc::Cell& c : cells) {
+      std::optional<atc::CellRecord> r = runner.run(c, bar);
+      if (!r) {
+        bar.finish();
+        std::cerr << "atc_experiment: interrupted in " << c.name() << "; finished cells are kept, rerun to resume\n";
+        return 130;
+      }
+      records.push_back(std::move(*r));
+    }
+    bar.finish();
+    atc::write_report(spec, records, out);
+    if (!no_plots && !atc::render_plots(out)) std::cerr << "atc_experiment: gnuplot missing or failed; no pictures\n";
+    std::cout << atc::read_file(out + "/table.md") << "\n" << atc::read_file(out + "/comparisons.md");
+    std::cout << "\nresults: " << out << "/table.md, table.csv, comparisons.md, cells/, plots/\n";
+    return 0;
+  } catch (const atc::ScenarioError& e) {
+    std::cerr << "atc_experiment: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "atc_experiment: " << e.what() << "\n";
+    return 1;
+  }
+}
