@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   atc::add_policy_options(app, o.policy);
   app.add_option("--seed", o.seed, "The simulation's seed (keys every random draw)");
   app.add_option("--run-id", o.run_id, "Identifier of the simulation on the wire")->required();
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   app.add_option("--start-timeout", o.start_timeout_s, "Seconds to wait for the aircraft to appear")->check(CLI::PositiveNumber);
   app.add_option("--trace", o.trace_path, "Write every observation and decision to this CSV file");

@@ -21,11 +21,12 @@ int main(int argc, char** argv) {
                "Example: supervisor --case B --policy da+do --sims 20 --out runs/b_dado\n"
                "         supervisor --config deploy/runs/main.toml"};
   app.set_config("--config", "", "Read options from a TOML file (keys = option names without --)");
+  app.allow_config_extras(CLI::config_extras_mode::error);  // a misspelt key is an error, not ignored
   atc::add_scenario_options(app, o.scenario);
   atc::add_policy_options(app, o.policy);
   app.add_option("--sims", o.simulations, "Number of simulations")->check(CLI::Range(1, 1000000));
   app.add_option("--seed", o.seed, "Seed of the first simulation; simulation i uses seed + i");
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
   app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second")->check(CLI::Range(0.01, 10000.0));

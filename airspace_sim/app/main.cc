@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   atc::add_scenario_options(app, o.scenario);
   app.add_option("--seed", o.seed, "Simulation seed (spawn schedule, all random draws)");
   app.add_option("--run-id", o.run_id, "Identifier of this simulation on the wire")->required();
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
   app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second (x1, x10, ...)")

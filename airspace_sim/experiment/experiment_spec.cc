@@ -99,7 +99,7 @@ ExperimentSpec load_experiment(const std::string& path) {
     r.read(d, "doda", "a", s.policy_options.doda.noise_amplitude);
   }
   if (s.simulations < 1 || s.simulations > 100000) r.error(root["simulations"], "simulations", "must be in [1, 100000]");
-  if (s.domain < 0 || s.domain > 232) r.error(root["domain"], "domain", "must be in [0, 232]");
+  if (s.domain < 0 || s.domain > 115) r.error(root["domain"], "domain", "must be in [0, 115]");
   check_items(r, root, "cases", s.cases, [](const std::string& c) {
     try {
       load_scenario(c);

@@ -40,7 +40,7 @@ struct ExperimentSpec {
   std::string reference = "baseline";  // paired comparisons: the other learned policies against it
   PolicyOptions policy_options;        // model path and DODA parameters
   bool trajectories = false;           // record tracks of simulation 0 of every cell (plots)
-  int domain = 150;                    // distributed runtime only
+  int domain = 90;                     // distributed runtime only (0..115)
 
   /// Cells in the order they run: case, density, profile, policy.
   std::vector<Cell> cells() const;

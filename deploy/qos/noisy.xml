@@ -10,14 +10,17 @@
   <profiles>
     <!-- One host: UDP on 127.0.0.1 only. The built-in transports are off (they
          would add shared memory and every network card), discovery is unicast
-         to the loopback ports of the first 300 participants: nothing leaves
-         this host and no multicast is sent. -->
+         to the loopback ports of the first 245 participants of the domain:
+         nothing leaves this host and no multicast is sent. With the port
+         gains below a domain owns 500 ports (7400 + 500 d ...), room for 245
+         participants without touching the next domain's ports; domain ids
+         are therefore limited to 0..115. -->
     <transport_descriptors>
       <transport_descriptor>
         <transport_id>atc_loopback</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
-        <maxInitialPeersRange>300</maxInitialPeersRange>
+        <maxInitialPeersRange>245</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -38,6 +41,11 @@
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>
         </builtin>
+        <port>
+          <portBase>7400</portBase>
+          <domainIDGain>500</domainIDGain>
+          <participantIDGain>2</participantIDGain>
+        </port>
         <defaultUnicastLocatorList>
           <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
         </defaultUnicastLocatorList>

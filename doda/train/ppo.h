@@ -20,7 +20,7 @@ namespace atc::train {
 struct PpoConfig {
   AdamConfig adam;
   double clip = 0.2;
-  double entropy_coef = 1e-4;
+  double entropy_coef = 0.01;  // the original's 1e-4 let the policy collapse early (doda/README.md)
   double value_coef = 0.01;
   double huber_delta = 1.0;
   int minibatch = 512;

@@ -37,13 +37,13 @@ int main(int argc, char** argv) {
   app.add_option("--episode-seed-base", c.episode_seed_base, "Episode e flies traffic seed base + e");
   app.add_option("--episodes-per-update", c.episodes_per_update, "Episodes of experience per PPO update")
       ->check(CLI::Range(1, 1000));
-  app.add_option("--threads", c.threads, "Threads for rollouts and gradients (results depend on it)")
+  app.add_option("--threads", c.threads, "Threads for rollouts and gradients (the weights depend on it)")
       ->check(CLI::Range(1, 64));
   app.add_option("--window", c.rolling_window, "Rolling-mean window that selects the best model")->check(CLI::Range(1, 100000));
   app.add_option("--time-limit", c.time_limit_s, "Stop after this many seconds (0 = no limit)");
   app.add_option("--lr", c.ppo.adam.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
-  app.add_option("--lr-final", c.final_learning_rate, "Anneal the learning rate linearly to this (default: constant)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--lr-final", c.final_learning_rate, "Anneal the learning rate linearly to this (-1: constant)")
+      ->check(CLI::Range(-1.0, 1.0));
   app.add_option("--minibatch", c.ppo.minibatch, "PPO minibatch")->check(CLI::Range(8, 1 << 20));
   app.add_option("--epochs", c.ppo.epochs, "PPO epochs per update")->check(CLI::Range(1, 100));
   app.add_option("--entropy", c.ppo.entropy_coef, "Entropy coefficient")->check(CLI::NonNegativeNumber);

@@ -25,10 +25,10 @@ struct TrainConfig {
   std::uint64_t episode_seed_base = 1000000;  // episode e flies seed base + e: disjoint from evaluation seeds
   long episodes = 3000;
   int episodes_per_update = 4;
-  int threads = 2;
+  int threads = 1;                         // the shipped model's; weights depend on it
   int rolling_window = 150;
   double time_limit_s = 0.0;               // 0 = none; otherwise stop after the update that passes it
-  double final_learning_rate = -1.0;       // < 0: constant; else linear from ppo.adam.learning_rate to this
+  double final_learning_rate = 1e-5;       // linear from ppo.adam.learning_rate to this; < 0: constant
   std::string out_dir = "runs/train";
   std::string init_model;                  // optional: continue from this model
   std::string source_revision;

@@ -9,8 +9,9 @@
 namespace atc::wire {
 
 Node::Node(const NodeOptions& options) : options_(options) {
-  if (options.domain_id < 0 || options.domain_id > 232) {
-    throw WireError("domain id must be in [0, 232], got " + std::to_string(options.domain_id));
+  if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
+    throw WireError("domain id must be in [0, " + std::to_string(kMaxDomainId) + "], got " +
+                    std::to_string(options.domain_id) + " (the profiles give every domain 500 ports)");
   }
   load_qos_profile(options.qos_profile);
   auto* factory = dds::DomainParticipantFactory::get_instance();

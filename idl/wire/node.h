@@ -33,8 +33,12 @@ namespace atc::wire {
 
 namespace dds = eprosima::fastdds::dds;
 
+/// With the profiles' port gains (500 ports a domain) the RTPS ports of
+/// domain 115 are the last below 65536.
+inline constexpr int kMaxDomainId = 115;
+
 struct NodeOptions {
-  int domain_id = 0;        // 0..232 (Fast DDS exits the process above 232)
+  int domain_id = 0;        // 0..kMaxDomainId
   std::string qos_profile;  // path of the XML profile file
   std::string name;         // participant name, seen in discovery and logs
 };

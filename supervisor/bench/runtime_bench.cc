@@ -8,7 +8,7 @@
 //  3. the step time with 10, 50, 100 and 200 aircraft processes in the air
 //     at once (synthetic steady:N sector, plain policy).
 //
-//   runtime_bench [--rounds 2] [--scale 10,50,100,200] [--domain 120]
+//   runtime_bench [--rounds 2] [--scale 10,50,100,200] [--domain 80]
 
 #include <algorithm>
 #include <chrono>
@@ -79,7 +79,7 @@ double in_process_s(const std::string& policy, std::uint64_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int rounds = 2, domain = 120;
+  int rounds = 2, domain = 80;
   std::vector<int> scale{10, 50, 100, 200};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
