@@ -5,6 +5,7 @@ add_library(atc_doda STATIC
   nn/init.cc
   nn/model_file.cc
   nn/network.cc
+  nn/small_matmul.cc
   train/ppo.cc
   train/rollout.cc
   train/trainer.cc
@@ -13,6 +14,8 @@ add_library(atc_doda STATIC
   voting/state_augmentation.cc
   voting/vote.cc
 )
+# One fused multiply-add per term in the small kernel (its header says why).
+set_source_files_properties(nn/small_matmul.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")
 target_link_libraries(atc_doda PUBLIC atc_airspace PRIVATE atc_warnings nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(atc_train train/train_main.cc)

@@ -15,6 +15,7 @@ add_executable(atc_unit_tests
   core/world_test.cc
   doda/doda_test.cc
   doda/gradient_test.cc
+  doda/small_matmul_test.cc
   doda/training_test.cc
   idl/round_trip_test.cc
 )

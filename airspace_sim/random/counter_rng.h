@@ -54,6 +54,14 @@ class CounterRng final {
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
   }
 
+  /// The next `n` values into `out` (the same values as n calls of
+  /// next_u64(); written as one loop so the compiler can vectorise it).
+  void fill(std::uint64_t* out, std::size_t n) {
+    const std::uint64_t base = key_ + (counter_ + 1) * kGolden;
+    for (std::size_t k = 0; k < n; ++k) out[k] = mix(base + k * kGolden);
+    counter_ += n;
+  }
+
   /// Draws taken so far.
   std::uint64_t position() const { return counter_; }
 

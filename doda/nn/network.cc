@@ -1,9 +1,16 @@
 #include "doda/nn/network.h"
 
 #include <cmath>
+#include <type_traits>
+
+#include "doda/nn/small_matmul.h"
 
 namespace atc::nn {
 namespace {
+
+/// Up to this many columns (a DODA decision has at most m*n = 25 with the
+/// defaults; larger settings still fit) the no-packing kernel beats Eigen's GEMM.
+constexpr Eigen::Index kSmallBatch = 64;
 
 template <typename S>
 void leaky_relu(const Matrix<S>& a, Matrix<S>& h) {
@@ -18,9 +25,20 @@ void leaky_relu_backward(const Matrix<S>& a, Matrix<S>& g) {
   g = g.binaryExpr(a, [leak](S gv, S av) { return av > S(0) ? gv : leak * gv; });
 }
 
-/// out = W x + b (b broadcast over columns)
+/// out = W x + b (b broadcast over columns). Narrow float products with
+/// 16-aligned row counts take the no-packing kernel (small_matmul.h).
 template <typename S, typename W, typename B, typename X>
 void dense(const W& w, const B& b, const X& x, Matrix<S>& out) {
+  if constexpr (std::is_same_v<S, float>) {
+    if (w.rows() % 16 == 0 && x.cols() <= kSmallBatch) {
+      const Matrix<S>& xm = x;  // contiguous column-major
+      out.resize(w.rows(), xm.cols());
+      small_matmul(w.data(), static_cast<int>(w.rows()), static_cast<int>(w.cols()), xm.data(),
+                   static_cast<int>(xm.cols()), out.data());
+      out.colwise() += b.col(0);
+      return;
+    }
+  }
   out.noalias() = w * x;
   out.colwise() += b.col(0);
 }
