@@ -64,7 +64,9 @@ class Agent {
       states.clear();
       states_.take(states);
       for (const auto& s : states) {
-        if (const std::string why = inbox_.offer(s.data); !why.empty() && ++state_rejections_logged_ <= 5) {
+        const std::string why = from_simulator(s.writer) ? inbox_.offer(s.data) : "not from the simulator's process";
+        if (!why.empty() && why[0] == 'n' && !from_simulator(s.writer)) ++foreign_;
+        if (!why.empty() && ++state_rejections_logged_ <= 5) {
           log("rejected state of aircraft " + std::to_string(s.data.aircraft_id()) + ": " + why);
         }
       }
@@ -77,7 +79,11 @@ class Agent {
       clock_.take(clocks);
       if (std::getenv("ATC_AGENT_DEBUG") && !clocks.empty()) log("debug: clock step " + std::to_string(clocks.back().data.step()));
       for (const auto& c : clocks) {
-        if (c.data.run_id() == o_.run_id) clock_seen_ = c.data;
+        if (!from_simulator(c.writer)) {
+          ++foreign_;
+        } else if (c.data.run_id() == o_.run_id) {
+          clock_seen_ = c.data;
+        }
       }
       if (clock_seen_) {
         const msg::SimClock& c = *clock_seen_;
@@ -107,10 +113,14 @@ class Agent {
  private:
   void log(const std::string& m) const { log_line(name_, m); }
 
+  bool from_simulator(const eprosima::fastrtps::rtps::GUID_t& writer) const {
+    return o_.sim_pid == 0 || wire::guid_process_id16(writer) == static_cast<std::uint16_t>(o_.sim_pid & 0xFFFFu);
+  }
+
   int finish(const std::string& why) {
     advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
     log(why + " after " + std::to_string(decisions_) + " decisions; states rejected " +
-        std::to_string(inbox_.rejected()));
+        std::to_string(inbox_.rejected()) + ", samples from other processes dropped " + std::to_string(foreign_));
     return 0;
   }
 
@@ -184,6 +194,7 @@ class Agent {
   std::int64_t fed_step_ = -1;
   bool active_seen_ = false;
   long decisions_ = 0;
+  long foreign_ = 0;
   int state_rejections_logged_ = 0;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_{nullptr, &std::fclose};
 };

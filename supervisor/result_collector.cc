@@ -35,6 +35,7 @@ bool ResultCollector::on_clock(const msg::SimClock& c) {
   step_ = c.step();
   t_s_ = c.t_s();
   reports_lost_ = c.reports_lost();
+  advisories_rejected_ = c.advisories_rejected();
   if (c.phase() == msg::RunPhase::RUN_FINISHED || c.phase() == msg::RunPhase::RUN_ABORTED) {
     final_ = true;
     aborted_ = c.phase() == msg::RunPhase::RUN_ABORTED;
@@ -67,6 +68,7 @@ SimulationResult ResultCollector::result(int index, std::uint64_t seed) const {
   for (const auto& [id, o] : aircraft_) outcomes.push_back(o);
   SimulationResult r = summarize(std::move(outcomes), violations_, index, seed, step_, t_s_);
   r.reports_lost = reports_lost_;
+  r.samples_rejected = advisories_rejected_;
   return r;
 }
 

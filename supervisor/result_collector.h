@@ -45,6 +45,7 @@ class ResultCollector final {
   std::int64_t step_ = 0;
   double t_s_ = 0.0;
   std::int64_t reports_lost_ = 0;
+  std::int64_t advisories_rejected_ = 0;
   bool final_ = false;
   bool aborted_ = false;
 };

@@ -90,6 +90,8 @@ class Supervisor {
     std::vector<SimulationResult> results;
     for (int i = 0; i < o_.simulations; ++i) {
       std::optional<SimulationResult> r = run_simulation(i, bar);
+    if (r) r->samples_rejected += foreign_;
+    foreign_ = 0;
       if (stop_.load()) {
         bar.finish();
         log("interrupted: every process started was stopped; nothing written");
@@ -136,9 +138,9 @@ class Supervisor {
   }
 
   void launch_agent(AircraftId id, std::uint32_t incarnation, std::uint64_t seed, std::uint64_t run_id,
-                    const std::string& log_path, std::map<AircraftId, AgentSlot>& agents) {
+                    const std::string& log_path, std::map<AircraftId, AgentSlot>& agents, pid_t sim_pid) {
     std::vector<std::string> args{agent_binary_, "--aircraft-id", std::to_string(id), "--incarnation",
-                                  std::to_string(incarnation)};
+                                  std::to_string(incarnation), "--sim-pid", std::to_string(sim_pid)};
     for (const std::string& a : common_args(seed, run_id)) args.push_back(a);
     for (const std::string& a : policy_args(o_.policy)) args.push_back(a);
     if (o_.agent_traces) {
@@ -167,7 +169,8 @@ class Supervisor {
 
     std::vector<std::string> sim_args{sim_binary_};
     for (const std::string& a : common_args(seed, run_id)) sim_args.push_back(a);
-    sim_args.insert(sim_args.end(), {"--advisory-timeout", fmt("%g", o_.advisory_timeout_s)});
+    sim_args.insert(sim_args.end(), {"--advisory-timeout", fmt("%g", o_.advisory_timeout_s), "--supervisor-pid",
+                                     std::to_string(::getpid())});
     if (o_.realtime) sim_args.insert(sim_args.end(), {"--realtime", "--time-scale", fmt("%g", o_.time_scale)});
     if (o_.sim_stats) sim_args.insert(sim_args.end(), {"--stats", stem + "_stats.json"});
     ChildProcess sim(sim_args, stem + ".log");
@@ -185,16 +188,24 @@ class Supervisor {
       lifecycle_.take(lifecycle);
       separation_.take(separation);
       clock_.take(clock);
-      for (const auto& e : lifecycle) collector.on_lifecycle(e.data);
+      // Only the simulator this supervisor started may report events.
+      const auto from_sim = [&](const auto& r) {
+        const bool ok = wire::guid_process_id16(r.writer) == static_cast<std::uint16_t>(sim.pid() & 0xFFFF);
+        foreign_ += ok ? 0 : 1;
+        return ok;
+      };
+      for (const auto& e : lifecycle) {
+        if (from_sim(e)) collector.on_lifecycle(e.data);
+      }
       for (const auto& e : separation) {
-        if (collector.on_separation(e.data)) {
+        if (from_sim(e) && collector.on_separation(e.data)) {
           log(fmt("simulation %d: loss of separation at t=%.0f s between aircraft %u and %u, %.2f nm", index, e.data.t_s(),
                   e.data.aircraft_a(), e.data.aircraft_b(), e.data.dist_m() / 1852.0));
         }
       }
       const double wall = std::chrono::duration<double>(Clock::now() - start).count();
       for (const auto& c : clock) {
-        if (collector.on_clock(c.data)) plan.observe_clock(c.data.t_s(), wall);
+        if (from_sim(c) && collector.on_clock(c.data)) plan.observe_clock(c.data.t_s(), wall);
       }
 
       // Start the agents whose aircraft enter soon.
@@ -203,20 +214,23 @@ class Supervisor {
         waiting += slot.process->running() && !collector.is_active(id) && !collector.has_ended(id) ? 1 : 0;
       }
       if (sim.running()) {
-        for (AircraftId id : plan.due(collector.t_s(), waiting)) launch_agent(id, 0, seed, run_id, stem + "_agents.log", agents);
+        for (AircraftId id : plan.due(collector.t_s(), waiting)) launch_agent(id, 0, seed, run_id, stem + "_agents.log", agents, sim.pid());
       }
 
-      // An agent that ends while its aircraft still flies died: hold, replace.
+      // An agent that fails (non-zero exit, signal) while its aircraft has not
+      // ended died: its aircraft holds, a replacement starts. Exit 0 means
+      // the agent saw its aircraft leave the clock's active list: its
+      // lifecycle event may simply not have arrived here yet.
       for (auto& [id, slot] : agents) {
         if (!slot.process->running() || !slot.process->poll()) continue;
         const ExitStatus st = *slot.process->status();
-        if (collector.has_ended(id) || !sim.running()) continue;
+        if (st.ok() || collector.has_ended(id) || !sim.running()) continue;
         const bool flying = collector.is_active(id);
         log(fmt("simulation %d: agent of aircraft %u (pid %d) ended %s: %s; %sreplacement %u starting", index, id,
                 slot.process->pid(), flying ? "while its aircraft flies" : "before its aircraft entered",
                 st.describe().c_str(), flying ? "it holds speed, " : "", slot.incarnation + 1));
         publish_roster(id, run_id, 0, slot.incarnation);
-        launch_agent(id, slot.incarnation + 1, seed, run_id, stem + "_agents.log", agents);
+        launch_agent(id, slot.incarnation + 1, seed, run_id, stem + "_agents.log", agents, sim.pid());
         ++replacements_;
       }
       eprosima::fastdds::dds::LivelinessChangedStatus live;
@@ -286,6 +300,7 @@ class Supervisor {
   wire::Waiter waiter_;
   long agents_started_ = 0;
   long replacements_ = 0;
+  long foreign_ = 0;  // event samples from processes other than the simulator
 };
 
 }  // namespace

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bool no_roster = false;
   app.add_flag("--no-roster", no_roster, "Accept advisories from any agent (agents started by hand, no supervisor)");
+  app.add_option("--supervisor-pid", o.supervisor_pid, "Take the agent roster only from this process (0: any)");
   app.add_option("--stats", o.stats_path, "Write round-trip and step-time figures (JSON) here");
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);

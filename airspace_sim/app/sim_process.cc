@@ -114,7 +114,13 @@ class SimProcess {
       roster.clear();
       roster_.take(roster);
       for (const auto& r : roster) {
-        if (r.data.run_id() == o_.run_id) inbox_.set_agent(r.data.aircraft_id(), r.data.agent_pid(), r.data.agent_incarnation());
+        const bool from_supervisor = o_.supervisor_pid == 0 || wire::guid_process_id16(r.writer) ==
+                                                                    static_cast<std::uint16_t>(o_.supervisor_pid & 0xFFFFu);
+        if (!from_supervisor) {
+          log_rejection_text("roster entry from a process that is not the supervisor");
+        } else if (r.data.run_id() == o_.run_id) {
+          inbox_.set_agent(r.data.aircraft_id(), r.data.agent_pid(), r.data.agent_incarnation());
+        }
       }
       got.clear();
       advisories_.take(got);
@@ -138,6 +144,10 @@ class SimProcess {
     }
   }
 
+  void log_rejection_text(const std::string& why) {
+    if (logged_rejections_.insert({0xFFFFFFFFu, why}).second) log("rejected " + why + " (further ones are not logged)");
+  }
+
   void log_rejection(const msg::SpeedAdvisory& a, const std::string& why) {
     // One line per (aircraft, reason) per run keeps a flood readable.
     if (logged_rejections_.insert({a.aircraft_id(), why}).second) {
@@ -155,6 +165,7 @@ class SimProcess {
     c.deadline_s(o_.realtime ? sector_->decision_interval_s() / o_.time_scale : 0.0);
     c.active_ids(active_);
     c.reports_lost(picture_.reports_lost());
+    c.advisories_rejected(inbox_.rejected());
     if (phase != msg::RunPhase::RUN_STEP) c.active_ids({});
     clock_.write(c);
   }

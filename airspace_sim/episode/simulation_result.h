@@ -44,6 +44,7 @@ struct SimulationResult {
   double end_t_s = 0.0;       // simulated time when the last aircraft ended
   std::int64_t steps = 0;     // decision steps
   std::int64_t reports_lost = 0;  // surveillance reports dropped by the loss model
+  std::int64_t samples_rejected = 0;  // distributed: advisories refused by airspace_sim
   std::vector<SeparationEvent> violations;
   std::vector<AircraftOutcome> outcomes;  // by id
   std::vector<TrackPoint> tracks;         // empty unless recorded

@@ -66,6 +66,7 @@ RunSummary summarize_run(std::span<const SimulationResult> rs) {
     s.total_score += r.score;
     s.total_los_events += r.los_events;
     s.total_speed_changes += r.speed_changes;
+    s.total_samples_rejected += r.samples_rejected;
   }
   s.aircraft_per_sim = rs.empty() ? 0.0 : static_cast<double>(s.total_aircraft) / static_cast<double>(rs.size());
   return s;
@@ -93,6 +94,7 @@ std::string format_summary(const Sector& sector, const RunDescription& run, cons
                                        s.flight_time_s.half_width / 60, s.flight_time_s.n,
                                        s.flight_time_s.min / 60, s.flight_time_s.max / 60}, "");
   if (s.holds_forced.max > 0) row("holds forced (no advisory)", s.holds_forced, "");
+  if (s.total_samples_rejected > 0) t += fmt("  samples rejected (malformed, stale, foreign): %ld\n", s.total_samples_rejected);
   return t;
 }
 
@@ -176,7 +178,8 @@ void write_run_outputs(const std::string& dir, const Sector& sector, const RunDe
   j["totals"] = {{"aircraft", s.total_aircraft},
                  {"score", s.total_score},
                  {"los_events", s.total_los_events},
-                 {"speed_changes", s.total_speed_changes}};
+                 {"speed_changes", s.total_speed_changes},
+                 {"samples_rejected", s.total_samples_rejected}};
   write_file_atomically(dir + "/summary.json", j.dump(2) + "\n");
   write_file_atomically(dir + "/summary.txt", format_summary(sector, run, s));
 }

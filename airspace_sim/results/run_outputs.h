@@ -39,6 +39,7 @@ struct RunSummary {
   long total_score = 0;
   long total_los_events = 0;
   long total_speed_changes = 0;
+  long total_samples_rejected = 0;
   double aircraft_per_sim = 0.0;
 };
 

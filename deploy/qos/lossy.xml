@@ -57,7 +57,9 @@
          aircraft: a late or replacement agent receives the recent updates at
          once and rebuilds the same traffic picture (delay + coast <= 7
          updates). Unlimited instances: the default of 10 would silently drop
-         the 11th aircraft. -->
+         the 11th aircraft. Readers keep all: a foreign writer flooding an
+         aircraft's instance must not push the simulator's sample out before
+         the agent takes it (the agent then drops samples of other processes). -->
     <data_writer profile_name="aircraft_state_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
@@ -71,8 +73,8 @@
     </data_writer>
     <data_reader profile_name="aircraft_state_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>8</max_samples_per_instance></resourceLimitsQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -104,7 +106,7 @@
       </qos>
     </data_writer>
     <data_reader profile_name="sim_clock_reader">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -208,8 +210,8 @@
     </data_writer>
     <data_reader profile_name="agent_roster_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
