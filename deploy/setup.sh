@@ -10,12 +10,13 @@ JOBS=${JOBS:-2}
 
 # Build: compiler, CMake, DDS (Fast DDS 2.9, Fast-CDR, fastddsgen), Eigen,
 # Boost, yaml-cpp (scenario files), CLI11 (options), nlohmann-json (results),
-# GoogleTest. Run time: fastdds-tools (shm clean, discovery server), iproute2
+# tinyxml2 (surveillance properties of a QoS file without Fast DDS's global
+# profile registry), GoogleTest. Run time: fastdds-tools (shm clean, discovery server), iproute2
 # (LAN tests), gnuplot (plots), procps (soak: ps, pgrep).
 PACKAGES=(
   g++ cmake make cpp
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+  libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev libgtest-dev
   iproute2 procps gnuplot-nox
 )
 

@@ -35,4 +35,4 @@ add_library(atc_wire STATIC
   wire/qos_profile.cc
   wire/sample_checks.cc
 )
-target_link_libraries(atc_wire PUBLIC atc_msg atc_airspace PRIVATE atc_warnings)
+target_link_libraries(atc_wire PUBLIC atc_msg atc_airspace PRIVATE tinyxml2::tinyxml2 atc_warnings)

@@ -46,3 +46,8 @@ foreach(_t lockstep_equals_inprocess noise_profile kill_agent sigterm bad_config
   add_test(NAME runtime.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/${_t}_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(runtime.${_t} PROPERTIES TIMEOUT 300 LABELS runtime)
 endforeach()
+
+# The experiment pipeline on a reduced grid: cells, ranges, kill and resume,
+# distributed = in-process.
+add_test(NAME experiment.pipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment/pipeline_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(experiment.pipeline PROPERTIES TIMEOUT 600)

@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <tinyxml2.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -56,12 +57,35 @@ void load_qos_profile(const std::string& path) {
 }
 
 SurveillanceModel surveillance_from_profile(const std::string& path) {
-  load_qos_profile(path);
-  namespace xml = eprosima::fastrtps::xmlparser;
-  eprosima::fastrtps::SubscriberAttributes sub;
-  xml::XMLProfileManager::fillSubscriberAttributes(TopicTraits<msg::AircraftState>::kReaderProfile, sub, false);
+  // Read this file on its own, with tinyxml2 rather than Fast DDS's parser:
+  // Fast DDS's registry keeps the first definition of a profile name (and
+  // complains about the second transport of the same id), and every profile
+  // file defines "aircraft_state_reader", so a process reading several files
+  // (an experiment) must not go through it.
+  if (!std::filesystem::is_regular_file(path)) throw WireError("QoS profile " + path + ": no such file");
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw WireError("QoS profile " + path + ": not well-formed XML (" + std::string(doc.ErrorStr()) + ")");
+  }
+  const std::string wanted = TopicTraits<msg::AircraftState>::kReaderProfile;
+  const tinyxml2::XMLElement* dds = doc.FirstChildElement("dds");
+  const tinyxml2::XMLElement* profiles = dds ? dds->FirstChildElement("profiles") : doc.FirstChildElement("profiles");
+  const tinyxml2::XMLElement* reader = nullptr;
+  for (const char* tag : {"data_reader", "subscriber"}) {
+    for (auto* e = profiles ? profiles->FirstChildElement(tag) : nullptr; e && !reader; e = e->NextSiblingElement(tag)) {
+      if (const char* name = e->Attribute("profile_name"); name && wanted == name) reader = e;
+    }
+  }
+  if (reader == nullptr) throw WireError("QoS profile " + path + ": no data_reader profile '" + wanted + "'");
   std::vector<std::pair<std::string, std::string>> props;
-  for (const auto& p : sub.properties.properties()) props.emplace_back(p.name(), p.value());
+  const auto* policy = reader->FirstChildElement("propertiesPolicy");
+  const auto* list = policy ? policy->FirstChildElement("properties") : nullptr;
+  for (auto* p = list ? list->FirstChildElement("property") : nullptr; p; p = p->NextSiblingElement("property")) {
+    const auto* name = p->FirstChildElement("name");
+    const auto* value = p->FirstChildElement("value");
+    if (!name || !value || !name->GetText()) throw WireError("QoS profile " + path + ": a property without name or value");
+    props.emplace_back(name->GetText(), value->GetText() ? value->GetText() : "");
+  }
   try {
     return surveillance_from_properties(props);
   } catch (const std::invalid_argument& e) {

@@ -26,9 +26,11 @@ std::string resolve_qos_profile(const std::string& option);
 /// or if it lacks one of the runtime's profiles.
 void load_qos_profile(const std::string& path);
 
-/// The surveillance model of the "aircraft_state_reader" profile in `path`,
-/// without creating any DDS entity (the in-process runner uses this; agents
-/// read the same properties from their reader's QoS). Throws WireError.
+/// The surveillance model of the "aircraft_state_reader" profile in the file
+/// `path` itself (not Fast DDS's registry, where the first file loaded would
+/// win), without creating any DDS entity. The in-process runner and the
+/// experiment tool use this; agents read the same properties from their
+/// reader's QoS. Throws WireError.
 SurveillanceModel surveillance_from_profile(const std::string& path);
 
 }  // namespace atc::wire

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The experiment pipeline end to end on a reduced grid (not the values):
+# every cell present, numbers in range, a kill during the run and a restart
+# finish with numbers identical to an uninterrupted run, and a distributed
+# cell equals the in-process cell of the same seeds.
+set -u
+BUILD=$1
+EXP=$BUILD/airspace_sim/atc_experiment
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/atc-exp-test.XXXXXX")
+PIDS=()
+trap 'for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null; done; sleep 0.3; rm -rf "$TMP"' EXIT
+FAILURES=0
+fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
+ok() { echo "ok   $*"; }
+grid() {  # dir runtime policies sims
+  mkdir -p "$1"
+  cat >"$1/experiment.yaml" <<YAML
+name: reduced
+description: CI pipeline check.
+runtime: $2
+cases: [B, C]
+densities: [default]
+profiles: [clean, noisy]
+policies: [$3]
+simulations: $4
+seed: 7
+reference: baseline
+domain: 108
+YAML
+}
+grid "$TMP/full" in-process "baseline, da+do, hold" 3
+"$EXP" "$TMP/full/experiment.yaml" --quiet --no-plots >"$TMP/full.out" 2>&1 || fail "uninterrupted run: exit $?"
+cells=$(ls "$TMP"/full/cells/*/cell.json 2>/dev/null | wc -l)
+[ "$cells" -eq 12 ] && ok "12 cells finished" || fail "$cells cells finished, expected 12"
+awk -F, 'NR > 1 && ($6 < 0 || $6 > 30 || $9 < 0 || $5 != 3) { bad = 1 } END { exit bad }' "$TMP/full/table.csv" \
+  && ok "every score in [0, 30], 3 simulations a cell" || fail "numbers out of range: $(cat "$TMP/full/table.csv")"
+grep -q "da+do" "$TMP/full/comparisons.csv" && ok "paired comparisons written" || fail "no comparisons"
+
+# Interrupt after a couple of cells, then resume.
+grid "$TMP/resumed" in-process "baseline, da+do, hold" 3
+"$EXP" "$TMP/resumed/experiment.yaml" --quiet --no-plots --jobs 1 >"$TMP/kill.out" 2>&1 &
+PID=$!
+PIDS+=("$PID")
+for _ in $(seq 1 200); do [ "$(ls "$TMP"/resumed/cells/*/cell.json 2>/dev/null | wc -l)" -ge 2 ] && break; sleep 0.05; done
+kill -TERM "$PID"; wait "$PID"; code=$?
+before=$(ls "$TMP"/resumed/cells/*/cell.json 2>/dev/null | wc -l)
+[ "$code" -eq 130 ] && [ "$before" -ge 2 ] && [ "$before" -lt 12 ] && ok "killed with $before of 12 cells done (exit 130)" \
+  || fail "kill: exit $code with $before cells"
+ls -A "$TMP"/resumed/cells/*/ | grep -q '\.tmp\.' && fail "temporary file left after the kill" || ok "no half-written file"
+"$EXP" "$TMP/resumed/experiment.yaml" --quiet --no-plots >"$TMP/resume.out" 2>&1 || fail "resume: exit $?"
+grep -q "$before finished before" "$TMP/resume.out" && ok "resume kept the $before finished cells" || fail "resume: $(head -1 "$TMP/resume.out")"
+for f in table.csv comparisons.csv; do
+  cmp -s "$TMP/full/$f" "$TMP/resumed/$f" && ok "$f identical to the uninterrupted run" || { fail "$f differs after resume"; diff "$TMP/full/$f" "$TMP/resumed/$f"; }
+done
+"$EXP" "$TMP/resumed/experiment.yaml" --quiet --no-plots >"$TMP/again.out" 2>&1
+grep -q "12 finished before" "$TMP/again.out" && ok "a finished experiment reruns nothing" || fail "rerun: $(head -1 "$TMP/again.out")"
+
+# The distributed runtime gives the same cell as in process.
+grid "$TMP/dist" distributed "baseline, da+do" 2
+sed -i 's/profiles: \[clean, noisy\]/profiles: [noisy]/; s/cases: \[B, C\]/cases: [B]/' "$TMP/dist/experiment.yaml"
+grid "$TMP/inproc" in-process "baseline, da+do" 2
+sed -i 's/profiles: \[clean, noisy\]/profiles: [noisy]/; s/cases: \[B, C\]/cases: [B]/' "$TMP/inproc/experiment.yaml"
+"$EXP" "$TMP/dist/experiment.yaml" --quiet --no-plots >"$TMP/dist.out" 2>&1 || { fail "distributed run: exit $?"; tail "$TMP/dist.out"; }
+"$EXP" "$TMP/inproc/experiment.yaml" --quiet --no-plots >/dev/null 2>&1
+cmp -s "$TMP/dist/table.csv" "$TMP/inproc/table.csv" && ok "distributed cells equal the in-process cells" \
+  || { fail "distributed table differs"; diff "$TMP/dist/table.csv" "$TMP/inproc/table.csv"; }
+[ "$FAILURES" -eq 0 ] && echo "all passed" || { echo "$FAILURES failure(s)"; exit 1; }
