@@ -37,7 +37,9 @@ class Agent {
         node_({o.domain, o.qos, "aircraft_agent_" + std::to_string(o.aircraft)}),
         states_(node_.reader<msg::AircraftState>()),
         clock_(node_.reader<msg::SimClock>()),
-        advisories_(node_.writer<msg::SpeedAdvisory>()),
+        advisories_(node_.writer<msg::SpeedAdvisory>([&](wire::dds::DataWriterQos& q) {
+          if (o.deadline_s > 0.0) q.deadline().period = eprosima::fastrtps::Duration_t(o.deadline_s);
+        })),
         // The surveillance model is a property of this agent's own state reader (its QoS profile).
         picture_(sector_->routes(), surveillance_from_properties(properties_of(states_.raw())), o.seed,
                  sector_->decision_interval_s()),
@@ -118,6 +120,12 @@ class Agent {
   }
 
   int finish(const std::string& why) {
+    // The aircraft is gone: end its instance, so no deadline is watched for it.
+    if (decisions_ > 0) {
+      msg::SpeedAdvisory key;
+      key.aircraft_id(o_.aircraft);
+      advisories_.raw()->unregister_instance(&key, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+    }
     advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
     log(why + " after " + std::to_string(decisions_) + " decisions; states rejected " +
         std::to_string(inbox_.rejected()) + ", samples from other processes dropped " + std::to_string(foreign_));

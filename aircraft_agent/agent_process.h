@@ -23,6 +23,7 @@ struct AgentOptions {
   std::uint32_t aircraft = 0;
   std::uint32_t incarnation = 0;
   std::uint32_t sim_pid = 0;       // accept states and the clock only from this process (0: any)
+  double deadline_s = 0.0;         // real time: offered advisory deadline (0: none)
   int domain = 0;
   std::string qos;
   double start_timeout_s = 120.0;  // give up if the aircraft never appears

@@ -143,6 +143,9 @@ class Supervisor {
                                   std::to_string(incarnation), "--sim-pid", std::to_string(sim_pid)};
     for (const std::string& a : common_args(seed, run_id)) args.push_back(a);
     for (const std::string& a : policy_args(o_.policy)) args.push_back(a);
+    if (o_.realtime) {  // the DDS deadline: one step plus half a step of jitter (as airspace_sim requests)
+      args.insert(args.end(), {"--deadline", fmt("%.17g", 1.5 * sector_->decision_interval_s() / o_.time_scale)});
+    }
     if (o_.agent_traces) {
       args.push_back("--trace");
       args.push_back(log_path.substr(0, log_path.size() - std::string("_agents.log").size()) +

@@ -39,17 +39,22 @@ class SimProcess {
         clock_(node_.writer<msg::SimClock>()),
         lifecycle_(node_.writer<msg::AircraftLifecycle>()),
         separation_(node_.writer<msg::SeparationEvent>()),
-        advisories_(node_.reader<msg::SpeedAdvisory>()),
+        advisories_(node_.reader<msg::SpeedAdvisory>([&](wire::dds::DataReaderQos& q) {
+          // Real time: an advisory is due every decision interval / time scale.
+          // The DDS deadline allows half a step of jitter, so it counts the
+          // advisories that really went missing (holding is decided at the
+          // step's end regardless).
+          if (o.realtime) q.deadline().period = eprosima::fastrtps::Duration_t(1.5 * 12.0 / o.time_scale);
+        })),
         roster_(node_.reader<msg::AgentRoster>()),
         // The same surveillance model the agents apply, to count its losses.
         picture_(sector_->routes(), wire::surveillance_from_profile(o.qos), o.seed, sector_->decision_interval_s()),
         inbox_(o.run_id, o.use_roster) {
     waiter_.attach(advisories_);
     waiter_.attach(roster_);
-    if (o.realtime) {  // the advisory deadline follows the time scale
-      auto q = advisories_.raw()->get_qos();
-      const double period = sector_->decision_interval_s() / o.time_scale;
-      q.deadline().period = eprosima::fastrtps::Duration_t(period);
+    if (o.realtime && sector_->decision_interval_s() != 12.0) {
+      auto q = advisories_.raw()->get_qos();  // the scenario's own interval
+      q.deadline().period = eprosima::fastrtps::Duration_t(1.5 * sector_->decision_interval_s() / o.time_scale);
       advisories_.raw()->set_qos(q);
     }
   }

@@ -22,6 +22,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -97,17 +98,30 @@ class Node final {
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
 
+  /// A writer with its topic's profile, optionally adjusted in code before
+  /// it is created (a deadline that depends on the run's time scale).
   template <typename Msg>
-  Writer<Msg> writer() {
-    dds::DataWriter* w = publisher_->create_datawriter_with_profile(topic<Msg>(), TopicTraits<Msg>::kWriterProfile);
+  Writer<Msg> writer(const std::function<void(dds::DataWriterQos&)>& adjust = {}) {
+    dds::DataWriterQos qos;
+    if (publisher_->get_datawriter_qos_from_profile(TopicTraits<Msg>::kWriterProfile, qos) != ReturnCode_t::RETCODE_OK) {
+      throw WireError(std::string("no data_writer profile ") + TopicTraits<Msg>::kWriterProfile);
+    }
+    if (adjust) adjust(qos);
+    dds::DataWriter* w = publisher_->create_datawriter(topic<Msg>(), qos);
     if (w == nullptr) throw WireError(std::string("cannot create the writer of ") + TopicTraits<Msg>::kName);
     writers_.push_back(w);
     return Writer<Msg>(w);
   }
 
+  /// A reader with its topic's profile, optionally adjusted before creation.
   template <typename Msg>
-  Reader<Msg> reader() {
-    dds::DataReader* r = subscriber_->create_datareader_with_profile(topic<Msg>(), TopicTraits<Msg>::kReaderProfile);
+  Reader<Msg> reader(const std::function<void(dds::DataReaderQos&)>& adjust = {}) {
+    dds::DataReaderQos qos;
+    if (subscriber_->get_datareader_qos_from_profile(TopicTraits<Msg>::kReaderProfile, qos) != ReturnCode_t::RETCODE_OK) {
+      throw WireError(std::string("no data_reader profile ") + TopicTraits<Msg>::kReaderProfile);
+    }
+    if (adjust) adjust(qos);
+    dds::DataReader* r = subscriber_->create_datareader(topic<Msg>(), qos);
     if (r == nullptr) throw WireError(std::string("cannot create the reader of ") + TopicTraits<Msg>::kName);
     readers_.push_back(r);
     return Reader<Msg>(r);
