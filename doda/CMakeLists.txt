@@ -23,3 +23,6 @@ target_link_libraries(atc_train PRIVATE atc_doda CLI11::CLI11 atc_warnings)
 
 add_executable(atc_decision_bench bench/decision_bench.cc)
 target_link_libraries(atc_decision_bench PRIVATE atc_doda atc_warnings)
+
+add_executable(atc_decisiveness bench/decisiveness.cc)
+target_link_libraries(atc_decisiveness PRIVATE atc_doda atc_warnings)
