@@ -17,7 +17,7 @@ PACKAGES=(
   g++ cmake make cpp
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev libgtest-dev
-  iproute2 procps gnuplot-nox
+  iproute2 nftables procps gnuplot-nox
 )
 
 missing=()

@@ -7,3 +7,6 @@ target_link_libraries(supervisor PRIVATE atc_supervisor atc_warnings)
 
 add_executable(atc_runtime_bench bench/runtime_bench.cc)
 target_link_libraries(atc_runtime_bench PRIVATE atc_doda nlohmann_json::nlohmann_json atc_warnings)
+
+add_executable(atc_soak soak/soak_main.cc soak/resource_monitor.cc)
+target_link_libraries(atc_soak PRIVATE atc_supervisor atc_warnings)

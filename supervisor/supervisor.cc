@@ -56,9 +56,10 @@ struct AgentSlot {
 
 class Supervisor {
  public:
-  Supervisor(const SupervisorOptions& o, const std::atomic<bool>& stop)
+  Supervisor(const SupervisorOptions& o, const std::atomic<bool>& stop, RunHooks* hooks)
       : o_(o),
         stop_(stop),
+        hooks_(hooks),
         sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
         policy_(make_policy(o.policy)),
         surveillance_(wire::surveillance_from_profile(o.qos)),
@@ -88,10 +89,22 @@ class Supervisor {
             o_.out_dir.c_str()));
     ProgressBar bar("simulations", o_.simulations, !o_.quiet);
     std::vector<SimulationResult> results;
+    const auto started = Clock::now();
     for (int i = 0; i < o_.simulations; ++i) {
+      if (o_.stop_after_s > 0.0 && std::chrono::duration<double>(Clock::now() - started).count() > o_.stop_after_s) {
+        break;  // soak: the time is up, write what is done
+      }
       std::optional<SimulationResult> r = run_simulation(i, bar);
-    if (r) r->samples_rejected += foreign_;
-    foreign_ = 0;
+      if (r) {
+        r->samples_rejected += foreign_;
+        ++counters_.simulations;
+        counters_.aircraft += r->aircraft;
+        counters_.violations += r->los_events;
+      }
+      foreign_ = 0;
+      counters_.agents_started = agents_started_;
+      counters_.replacements = replacements_;
+      if (hooks_) hooks_->on_simulation_end(i, r ? &*r : nullptr, counters_);
       if (stop_.load()) {
         bar.finish();
         log("interrupted: every process started was stopped; nothing written");
@@ -108,7 +121,7 @@ class Supervisor {
     bar.finish();
     const RunDescription run{"supervisor (distributed, " + std::string(o_.realtime ? "real time" : "lockstep") + ")",
                              o_.policy.name, policy_.details, describe(surveillance_) + " (QoS " + o_.qos + ")",
-                             o_.seed, o_.simulations};
+                             o_.seed, static_cast<int>(results.size())};
     write_run_outputs(o_.out_dir, *sector_, run, results);
     std::printf("%s", format_summary(*sector_, run, summarize_run(results)).c_str());
     std::printf("agent processes started: %ld (replacements: %ld)\n", agents_started_, replacements_);
@@ -243,6 +256,13 @@ class Supervisor {
         log(fmt("simulation %d: an agent's advisory writer lost DDS liveliness (%d not alive)", index, lost_liveliness));
       }
 
+      if (hooks_) {
+        std::map<AircraftId, ChildProcess*> processes;
+        for (auto& [id, slot] : agents) {
+          if (slot.process->running()) processes[id] = slot.process.get();
+        }
+        hooks_->on_tick(index, processes);
+      }
       bar.advance(0, fmt("sim %d: t=%.0f min, %d flying, %d ended", index, collector.t_s() / 60, collector.active_count(),
                          collector.ended_count()));
       if (collector.finished() || collector.aborted()) break;
@@ -291,6 +311,8 @@ class Supervisor {
 
   const SupervisorOptions& o_;
   const std::atomic<bool>& stop_;
+  RunHooks* hooks_;
+  SupervisorCounters counters_;
   std::shared_ptr<const Sector> sector_;
   PolicyBundle policy_;
   SurveillanceModel surveillance_;
@@ -308,10 +330,10 @@ class Supervisor {
 
 }  // namespace
 
-int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& stop) {
+int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& stop, RunHooks* hooks) {
   std::unique_ptr<Supervisor> s;
   try {
-    s = std::make_unique<Supervisor>(options, stop);  // every check before anything starts
+    s = std::make_unique<Supervisor>(options, stop, hooks);  // every check before anything starts
   } catch (const ScenarioError& e) {
     log_line("supervisor", std::string("configuration: ") + e.what());
     return 2;

@@ -11,9 +11,12 @@
 
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <string>
 
+#include "airspace_sim/episode/simulation_result.h"
 #include "airspace_sim/runner/cli_options.h"
+#include "supervisor/child_process.h"
 
 namespace atc {
 
@@ -35,11 +38,33 @@ struct SupervisorOptions {
   bool sim_stats = false;          // each airspace_sim writes logs/sim_NNNN_stats.json
   bool agent_traces = false;       // each agent writes logs/sim_NNNN_aircraft_MMM.trace.csv
   bool quiet = false;
+  double stop_after_s = 0.0;       // > 0: start no simulation after this much wall time (soak)
+};
+
+/// Counts over a whole run.
+struct SupervisorCounters {
+  long simulations = 0;
+  long agents_started = 0;
+  long replacements = 0;     // agents that died while their aircraft had not ended, and were replaced
+  long aircraft = 0;
+  long violations = 0;
+};
+
+/// Sees a run's processes while it goes (the soak test's fault injection).
+class RunHooks {
+ public:
+  virtual ~RunHooks() = default;
+  /// Every turn of the supervision loop (about every 20 ms): the agent
+  /// processes of the running simulation, by aircraft.
+  virtual void on_tick(int /*sim_index*/, const std::map<AircraftId, ChildProcess*>& /*agents*/) {}
+  /// After each simulation (result null if it failed).
+  virtual void on_simulation_end(int /*sim_index*/, const SimulationResult* /*result*/,
+                                 const SupervisorCounters& /*so_far*/) {}
 };
 
 /// Checks everything, then runs. Returns the exit code: 0 done, 1 a
 /// simulation failed, 2 bad configuration (nothing was started), 130
 /// interrupted by `stop` (everything started was stopped, nothing written).
-int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& stop);
+int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& stop, RunHooks* hooks = nullptr);
 
 }  // namespace atc

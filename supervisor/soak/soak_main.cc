@@ -1,0 +1,295 @@
+// atc_soak: distributed simulations back to back for a given time, with
+// optional periodic faults (kill a random agent, freeze one with SIGSTOP
+// then SIGCONT, packet loss), reporting every few seconds and at the end:
+// simulations, aircraft, violations, faults injected and recovered, and the
+// RSS, open files and threads of the long-lived process (this supervisor)
+// over time with their slopes, /dev/shm entries and zombie children. It
+// fails on the slopes, not the levels.
+//
+//   atc_soak --duration 120 --case B --policy baseline --faults kill,stop --out runs/soak
+//   atc_soak --duration 3600 --faults kill,stop,loss --netns --out results/soak   # loss needs --netns
+
+#include <sched.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "airspace_sim/random/counter_rng.h"
+#include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/log.h"
+#include "idl/wire/qos_profile.h"
+#include "supervisor/soak/resource_monitor.h"
+#include "supervisor/supervisor.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+using Clock = std::chrono::steady_clock;
+
+std::string fmt(const char* format, auto... args) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf, format, args...);
+  return buf;
+}
+
+struct FaultCounts {
+  long kills = 0, stops = 0, losses = 0;
+  long stops_resumed = 0, losses_healed = 0;
+};
+
+/// Injects the configured faults into the running simulation's processes,
+/// one every `every_s`, chosen and aimed by draws from the soak seed.
+class Faults final : public atc::RunHooks {
+ public:
+  Faults(std::set<std::string> kinds, double every_s, double stop_s, double loss_pct, double loss_s, std::uint64_t seed)
+      : kinds_(std::move(kinds)), every_s_(every_s), stop_s_(stop_s), loss_pct_(loss_pct), loss_s_(loss_s),
+        seed_(seed), next_(Clock::now() + seconds(every_s)) {}
+
+  void on_tick(int sim, const std::map<atc::AircraftId, atc::ChildProcess*>& agents) override {
+    const auto now = Clock::now();
+    if (stopped_pid_ > 0 && now >= resume_at_) {
+      ::kill(stopped_pid_, SIGCONT);  // one of this run's agents, by PID
+      atc::log_line("soak", fmt("fault: SIGCONT to pid %d", stopped_pid_));
+      stopped_pid_ = 0;
+      ++counts_.stops_resumed;
+    }
+    if (loss_on_ && now >= heal_at_) {
+      set_loss(0.0);
+      loss_on_ = false;
+      ++counts_.losses_healed;
+    }
+    if (kinds_.empty() || now < next_ || agents.empty()) return;
+    next_ = now + seconds(every_s_);
+    atc::CounterRng rng(seed_, atc::RngPurpose::kSeedDerivation, static_cast<std::uint64_t>(fault_index_++));
+    std::vector<std::string> kinds(kinds_.begin(), kinds_.end());
+    const std::string kind = kinds[rng.next_u64() % kinds.size()];
+    auto it = agents.begin();
+    std::advance(it, static_cast<long>(rng.next_u64() % agents.size()));
+    if (kind == "kill") {
+      atc::log_line("soak", fmt("fault: SIGKILL to the agent of aircraft %u (pid %d), simulation %d", it->first,
+                                it->second->pid(), sim));
+      it->second->signal(SIGKILL);
+      ++counts_.kills;
+    } else if (kind == "stop" && stopped_pid_ == 0) {
+      atc::log_line("soak", fmt("fault: SIGSTOP to the agent of aircraft %u (pid %d) for %.0f s", it->first,
+                                it->second->pid(), stop_s_));
+      it->second->signal(SIGSTOP);
+      stopped_pid_ = it->second->pid();
+      resume_at_ = now + seconds(stop_s_);
+      ++counts_.stops;
+    } else if (kind == "loss" && !loss_on_) {
+      set_loss(loss_pct_);
+      loss_on_ = true;
+      heal_at_ = now + seconds(loss_s_);
+      ++counts_.losses;
+    }
+  }
+
+  void on_simulation_end(int sim, const atc::SimulationResult* r, const atc::SupervisorCounters& c) override {
+    std::lock_guard lock(mutex_);
+    counters_ = c;
+    if (!r) ++failed_;
+    (void)sim;
+  }
+
+  /// Ends any fault still in force (at the end of the run).
+  void heal() {
+    if (stopped_pid_ > 0) {
+      ::kill(stopped_pid_, SIGCONT);
+      stopped_pid_ = 0;
+      ++counts_.stops_resumed;
+    }
+    if (loss_on_) {
+      set_loss(0.0);
+      loss_on_ = false;
+      ++counts_.losses_healed;
+    }
+  }
+
+  FaultCounts counts() const { return counts_; }
+  atc::SupervisorCounters counters() {
+    std::lock_guard lock(mutex_);
+    return counters_;
+  }
+  long failed() const { return failed_; }
+
+ private:
+  static Clock::duration seconds(double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  }
+  // Only inside the soak's own network namespace (--netns): its lo is ours.
+  // nftables drops a random share of UDP packets (this kernel has no netem).
+  static void set_loss(double pct) {
+    const std::string cmd =
+        pct > 0 ? fmt("nft add table inet atc_soak 2>/dev/null; nft flush table inet atc_soak; "
+                      "nft add chain inet atc_soak in '{ type filter hook input priority 0; }' && "
+                      "nft add rule inet atc_soak in meta l4proto udp numgen random mod 1000 '<' %d drop",
+                      static_cast<int>(pct * 10.0 + 0.5))
+                : std::string("nft delete table inet atc_soak 2>/dev/null");
+    atc::log_line("soak", std::string("fault: ") + (pct > 0 ? fmt("%g%% packet loss on lo", pct) : "loss healed"));
+    if (std::system(cmd.c_str()) != 0 && pct > 0) atc::log_line("soak", "nft failed: " + cmd);
+  }
+
+  std::set<std::string> kinds_;
+  double every_s_, stop_s_, loss_pct_, loss_s_;
+  std::uint64_t seed_;
+  Clock::time_point next_;
+  long fault_index_ = 0;
+  pid_t stopped_pid_ = 0;
+  Clock::time_point resume_at_{};
+  bool loss_on_ = false;
+  Clock::time_point heal_at_{};
+  FaultCounts counts_;
+  std::mutex mutex_;
+  atc::SupervisorCounters counters_;
+  long failed_ = 0;
+};
+
+/// A private network namespace with its own loopback, so packet loss and
+/// every packet stay inside it. Must run before any thread is started.
+bool enter_private_netns() {
+  if (::unshare(CLONE_NEWNET) != 0) return false;
+  return std::system("ip link set lo up") == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  atc::SupervisorOptions o;
+  std::string qos, faults_text;
+  double duration_s = 120, every_s = 20, stop_s = 3, loss_pct = 20, loss_s = 10, report_s = 10, max_rss_slope = 300;
+  std::uint64_t fault_seed = 1;
+  bool netns = false;
+  CLI::App app{"atc_soak: distributed simulations back to back with periodic faults, watching for leaks."};
+  atc::add_scenario_options(app, o.scenario, false);
+  atc::add_policy_options(app, o.policy, false);
+  app.add_option("--duration", duration_s, "Wall seconds to keep starting simulations")->check(CLI::PositiveNumber);
+  app.add_option("--faults", faults_text, "Comma list of kill, stop, loss (loss needs --netns); empty: none");
+  app.add_option("--fault-every", every_s, "Seconds between faults")->check(CLI::PositiveNumber);
+  app.add_option("--stop-for", stop_s, "Seconds an agent stays frozen by SIGSTOP")->check(CLI::PositiveNumber);
+  app.add_option("--loss", loss_pct, "Packet loss percentage of a loss fault")->check(CLI::Range(0.0, 100.0));
+  app.add_option("--loss-for", loss_s, "Seconds a loss fault lasts")->check(CLI::PositiveNumber);
+  app.add_option("--fault-seed", fault_seed, "Seed of the fault schedule");
+  app.add_option("--report-every", report_s, "Seconds between report lines")->check(CLI::PositiveNumber);
+  app.add_option("--max-rss-slope", max_rss_slope, "Fail above this RSS growth of the supervisor (KB per minute)");
+  app.add_flag("--netns", netns, "Run inside a private network namespace (needed for loss faults)");
+  app.add_option("--seed", o.seed, "Seed of the first simulation");
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
+  app.add_option("--qos", qos, "QoS profile file");
+  app.add_option("--out", o.out_dir, "Output directory (results, logs/, soak_report.txt, soak_samples.csv)")->required();
+  CLI11_PARSE(app, argc, argv);
+  if (o.scenario.scenario.empty()) o.scenario.scenario = "B";
+  if (o.policy.name.empty() || o.policy.name == "hold") o.policy.name = o.policy.name.empty() ? "baseline" : o.policy.name;
+  std::set<std::string> kinds;
+  for (std::stringstream list(faults_text); list.good();) {
+    std::string k;
+    std::getline(list, k, ',');
+    if (k.empty()) continue;
+    if (k != "kill" && k != "stop" && k != "loss") {
+      std::fprintf(stderr, "atc_soak: --faults: unknown fault '%s' (known: kill, stop, loss)\n", k.c_str());
+      return 2;
+    }
+    kinds.insert(k);
+  }
+  if (kinds.contains("loss") && !netns) {
+    std::fprintf(stderr, "atc_soak: --faults loss needs --netns (packet loss only inside the soak's own network namespace)\n");
+    return 2;
+  }
+  if (netns && !enter_private_netns()) {
+    std::fprintf(stderr, "atc_soak: --netns: cannot create a network namespace (root needed)\n");
+    return 2;
+  }
+  o.qos = atc::wire::resolve_qos_profile(qos);
+  o.simulations = 1000000;
+  o.stop_after_s = duration_s;
+  o.quiet = true;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::filesystem::create_directories(o.out_dir);
+
+  Faults faults(kinds, every_s, stop_s, loss_pct, loss_s, fault_seed);
+  std::vector<atc::ResourceSample> samples;
+  std::atomic<bool> done{false};
+  const auto start = Clock::now();
+  const pid_t self = ::getpid();
+  std::string report;
+  std::thread monitor([&] {
+    auto next = start;
+    while (!done.load()) {
+      if (Clock::now() >= next) {
+        const double t = std::chrono::duration<double>(Clock::now() - start).count();
+        samples.push_back(atc::sample_process(self, t));
+        const atc::ResourceSample& s = samples.back();
+        const atc::SupervisorCounters c = faults.counters();
+        const FaultCounts f = faults.counts();
+        std::printf("t=%6.0fs  sims %4ld  aircraft %6ld  violations %5ld  faults %3ld (kill %ld, stop %ld, loss %ld)  "
+                    "replaced %3ld  rss %6ld KB  fds %4ld  threads %3ld  shm %3ld  zombies %ld  children %ld\n",
+                    t, c.simulations, c.aircraft, c.violations, f.kills + f.stops + f.losses, f.kills, f.stops,
+                    f.losses, c.replacements, s.rss_kb, s.fds, s.threads, s.shm_entries, s.zombies, s.children);
+        std::fflush(stdout);
+        next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(report_s));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+  const int code = atc::run_supervisor(o, g_stop, &faults);
+  faults.heal();
+  std::this_thread::sleep_for(std::chrono::seconds(6));  // let departed participants' leases expire
+  samples.push_back(atc::sample_process(self, std::chrono::duration<double>(Clock::now() - start).count()));
+  done.store(true);
+  monitor.join();
+
+  // Slopes over the samples taken while the supervisor ran (the last one is
+  // after it ended and its participant was deleted).
+  const atc::SlopeReport sl = atc::slopes(std::vector<atc::ResourceSample>(samples.begin(), samples.end() - 1), 0.2);
+  const atc::ResourceSample& first = samples.front();
+  const atc::ResourceSample& last = samples.back();
+  const atc::SupervisorCounters c = faults.counters();
+  const FaultCounts f = faults.counts();
+  const long recovered_kills = std::min(f.kills, c.replacements);
+  std::vector<std::string> failures;
+  if (code != 0) failures.push_back(fmt("supervisor ended with code %d", code));
+  if (faults.failed() > 0) failures.push_back(fmt("%ld simulations failed", faults.failed()));
+  if (sl.rss_kb_per_min > max_rss_slope) failures.push_back(fmt("RSS grows %.0f KB/min (limit %.0f)", sl.rss_kb_per_min, max_rss_slope));
+  if (sl.fds_per_min > 1.0) failures.push_back(fmt("open files grow %.2f per minute", sl.fds_per_min));
+  if (sl.threads_per_min > 1.0) failures.push_back(fmt("threads grow %.2f per minute", sl.threads_per_min));
+  if (last.shm_entries > first.shm_entries) failures.push_back(fmt("/dev/shm entries %ld -> %ld", first.shm_entries, last.shm_entries));
+  if (last.zombies > 0) failures.push_back(fmt("%ld zombie children", last.zombies));
+  if (last.children > 0) failures.push_back(fmt("%ld children still running", last.children));
+
+  report += fmt("ATC-DODA soak: %.0f s requested, %.0f s run; case %s, policy %s, %s\n", duration_s, last.t_s,
+                o.scenario.scenario.c_str(), o.policy.name.c_str(), netns ? "private network namespace" : "this host");
+  report += fmt("simulations %ld, aircraft flown %ld, violations %ld, agent processes %ld\n", c.simulations, c.aircraft,
+                c.violations, c.agents_started);
+  report += fmt("faults injected %ld: %ld kills (%ld replaced), %ld freezes (%ld resumed), %ld loss periods of %g%% (%ld healed)\n",
+                f.kills + f.stops + f.losses, f.kills, recovered_kills, f.stops, f.stops_resumed, f.losses, loss_pct,
+                f.losses_healed);
+  report += fmt("supervisor RSS %ld -> %ld KB, slope %+.1f KB/min (limit %.0f) over %d samples after a 20%% warm-up\n",
+                first.rss_kb, last.rss_kb, sl.rss_kb_per_min, max_rss_slope, sl.samples_used);
+  report += fmt("open files %ld -> %ld (slope %+.2f/min), threads %ld -> %ld (slope %+.2f/min)\n", first.fds, last.fds,
+                sl.fds_per_min, first.threads, last.threads, sl.threads_per_min);
+  report += fmt("/dev/shm entries %ld -> %ld, zombie children at the end %ld, children still running %ld\n",
+                first.shm_entries, last.shm_entries, last.zombies, last.children);
+  report += failures.empty() ? "verdict: PASS\n" : "verdict: FAIL\n";
+  for (const std::string& why : failures) report += "  - " + why + "\n";
+  std::string csv = "t_s,rss_kb,fds,threads,shm_entries,zombies,children\n";
+  for (const atc::ResourceSample& s : samples) {
+    csv += fmt("%.1f,%ld,%ld,%ld,%ld,%ld,%ld\n", s.t_s, s.rss_kb, s.fds, s.threads, s.shm_entries, s.zombies, s.children);
+  }
+  atc::write_file_atomically(o.out_dir + "/soak_report.txt", report);
+  atc::write_file_atomically(o.out_dir + "/soak_samples.csv", csv);
+  std::printf("\n%s", report.c_str());
+  return failures.empty() ? 0 : 1;
+}
