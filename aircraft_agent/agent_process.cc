@@ -115,9 +115,7 @@ class Agent {
  private:
   void log(const std::string& m) const { log_line(name_, m); }
 
-  bool from_simulator(const eprosima::fastrtps::rtps::GUID_t& writer) const {
-    return o_.sim_pid == 0 || wire::guid_process_id16(writer) == static_cast<std::uint16_t>(o_.sim_pid & 0xFFFFu);
-  }
+  bool from_simulator(const eprosima::fastrtps::rtps::GUID_t& writer) const { return wire::written_by(writer, o_.sim_pid); }
 
   int finish(const std::string& why) {
     // The aircraft is gone: end its instance, so no deadline is watched for it.

@@ -23,6 +23,10 @@ struct ExitStatus {
   std::string describe() const;
 };
 
+/// An executable of this build tree: `relative` to the build directory of
+/// the running program (build/<dir>/<program> -> build/<relative>).
+std::string build_executable(const std::string& relative);
+
 class ChildProcess final {
  public:
   /// Starts `argv[0]` with `argv`, output appended to `log_path`. Throws

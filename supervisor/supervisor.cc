@@ -30,12 +30,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string sibling_binary(const std::string& dir, const std::string& name) {
-  // build/supervisor/supervisor -> build/<dir>/<name>
-  const fs::path self = fs::read_symlink("/proc/self/exe");
-  return (self.parent_path().parent_path() / dir / name).string();
-}
-
 std::string host_name() {
   char buf[256] = {0};
   ::gethostname(buf, sizeof buf - 1);
@@ -63,8 +57,8 @@ class Supervisor {
         sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
         policy_(make_policy(o.policy)),
         surveillance_(wire::surveillance_from_profile(o.qos)),
-        sim_binary_(o.sim_binary.empty() ? sibling_binary("airspace_sim", "airspace_sim") : o.sim_binary),
-        agent_binary_(o.agent_binary.empty() ? sibling_binary("aircraft_agent", "aircraft_agent") : o.agent_binary) {
+        sim_binary_(o.sim_binary.empty() ? build_executable("airspace_sim/airspace_sim") : o.sim_binary),
+        agent_binary_(o.agent_binary.empty() ? build_executable("aircraft_agent/aircraft_agent") : o.agent_binary) {
     for (const std::string& b : {sim_binary_, agent_binary_}) {
       if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
     }
@@ -206,7 +200,7 @@ class Supervisor {
       clock_.take(clock);
       // Only the simulator this supervisor started may report events.
       const auto from_sim = [&](const auto& r) {
-        const bool ok = wire::guid_process_id16(r.writer) == static_cast<std::uint16_t>(sim.pid() & 0xFFFF);
+        const bool ok = wire::written_by(r.writer, static_cast<std::uint32_t>(sim.pid()));
         foreign_ += ok ? 0 : 1;
         return ok;
       };
@@ -267,9 +261,10 @@ class Supervisor {
                          collector.ended_count()));
       if (collector.finished() || collector.aborted()) break;
       if (sim.poll()) {
-        // Let the simulator's last samples arrive before judging.
+        // It lingers until told (SIGTERM below) or 30 s: gone before the
+        // result is complete, it crashed or nothing more will come.
         if (!sim_exit) sim_exit = Clock::now();
-        if (!sim.status()->ok() || Clock::now() - *sim_exit > std::chrono::seconds(5)) break;
+        if (!sim.status()->ok() || Clock::now() - *sim_exit > std::chrono::seconds(2)) break;
       }
       waiter_.wait(std::chrono::milliseconds(20));
     }

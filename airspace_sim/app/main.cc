@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   bool no_roster = false;
   app.add_flag("--no-roster", no_roster, "Accept advisories from any agent (agents started by hand, no supervisor)");
   app.add_option("--supervisor-pid", o.supervisor_pid, "Take the agent roster only from this process (0: any)");
+  app.add_option("--linger", o.linger_s, "Seconds to stay up after the end for readers to acknowledge (a supervisor ends it sooner)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--stats", o.stats_path, "Write round-trip and step-time figures (JSON) here");
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);

@@ -119,9 +119,7 @@ class SimProcess {
       roster.clear();
       roster_.take(roster);
       for (const auto& r : roster) {
-        const bool from_supervisor = o_.supervisor_pid == 0 || wire::guid_process_id16(r.writer) ==
-                                                                    static_cast<std::uint16_t>(o_.supervisor_pid & 0xFFFFu);
-        if (!from_supervisor) {
+        if (!wire::written_by(r.writer, o_.supervisor_pid)) {
           log_rejection_text("roster entry from a process that is not the supervisor");
         } else if (r.data.run_id() == o_.run_id) {
           inbox_.set_agent(r.data.aircraft_id(), r.data.agent_pid(), r.data.agent_incarnation());

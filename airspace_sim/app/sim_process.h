@@ -30,7 +30,8 @@ struct SimOptions {
   double advisory_timeout_s = 60.0;  // lockstep: hold an aircraft whose advisory has not come after this
   bool use_roster = true;       // accept advisories only from the supervisor's listed agents
   std::uint32_t supervisor_pid = 0;  // accept the roster only from this process (0: any)
-  double linger_s = 3.0;        // at the end, wait this long at most for readers to acknowledge
+  double linger_s = 30.0;       // at the end, stay up this long at most for readers to acknowledge
+                                // (the supervisor ends it as soon as it holds the result)
   std::string stats_path;       // optional JSON with round-trip and step-time figures
 };
 

@@ -179,8 +179,7 @@ void CellRunner::write_trajectory(const std::string& path, const Sector& sector,
 bool CellRunner::run_distributed(const Cell& cell, ProgressBar& bar) {
   PolicyOptions options = spec_.policy_options;
   options.name = cell.policy;
-  const std::string supervisor = (fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "supervisor" /
-                                  "supervisor").string();
+  const std::string supervisor = build_executable("supervisor/supervisor");
   std::vector<std::string> args{supervisor};
   for (const std::string& a : ScenarioChoice{cell.scenario, {cell.density, std::nullopt, std::nullopt}}.to_args()) {
     args.push_back(a);

@@ -52,6 +52,10 @@
       </rtps>
     </participant>
 
+    <!-- Every writer heartbeats every 100 ms (Fast DDS default: 3 s): a lost
+         packet of a reliable topic is resent within a tenth of a second, which
+         lockstep needs under packet loss. -->
+
     <!-- atc/aircraft_state: the radar update, one instance per aircraft.
          Reliable (lockstep needs every state). Transient-local, last 8 per
          aircraft: a late or replacement agent receives the recent updates at
@@ -70,6 +74,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="aircraft_state_reader">
       <topic>
@@ -104,6 +109,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="sim_clock_reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
@@ -137,6 +143,7 @@
         </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="speed_advisory_reader">
       <topic>
@@ -165,6 +172,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="separation_event_reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -183,6 +191,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="aircraft_lifecycle_reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -207,6 +216,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="agent_roster_reader">
       <topic>

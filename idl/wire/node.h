@@ -196,4 +196,9 @@ class Waiter final {
 /// as authentication.
 std::uint16_t guid_process_id16(const eprosima::fastrtps::rtps::GUID_t& guid);
 
+/// Whether a sample's writer belongs to process `pid` (0 accepts any writer).
+inline bool written_by(const eprosima::fastrtps::rtps::GUID_t& writer, std::uint32_t pid) {
+  return pid == 0 || guid_process_id16(writer) == static_cast<std::uint16_t>(pid & 0xFFFFu);
+}
+
 }  // namespace atc::wire

@@ -24,6 +24,7 @@
 #include "airspace_sim/episode/episode.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "doda/catalog/policy_catalog.h"
+#include "supervisor/child_process.h"
 
 namespace {
 
@@ -41,8 +42,6 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in, nullptr, false);
 }
 
-std::string self_dir() { return fs::read_symlink("/proc/self/exe").parent_path().string(); }  // build/supervisor
-
 struct Distributed {
   double wall_s = 0;
   nlohmann::json sim_stats, agent_stats;
@@ -51,7 +50,7 @@ struct Distributed {
 
 Distributed run_distributed(const std::string& args, int domain, const fs::path& out) {
   fs::remove_all(out);
-  const std::string cmd = self_dir() + "/supervisor " + args + " --sims 1 --domain " + std::to_string(domain) +
+  const std::string cmd = atc::build_executable("supervisor/supervisor") + " " + args + " --sims 1 --domain " + std::to_string(domain) +
                           " --sim-stats --quiet --out '" + out.string() + "' >'" + out.string() + ".log' 2>&1";
   const auto t0 = Clock::now();
   const int rc = std::system(cmd.c_str());

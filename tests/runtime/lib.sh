@@ -28,4 +28,4 @@ body() { grep -v '^#' "$1"; }
 # The project's processes still running on DDS domain $1 (every process of
 # a run gets --domain on its command line).
 leftovers() { pgrep -f -- "--domain $1( |$)" | while read -r p; do
-  tr '\0' ' ' </proc/"$p"/cmdline 2>/dev/null | grep -qE '(airspace_sim|aircraft_agent|supervisor) ' && echo "$p"; done; }
+  { tr '\0' ' ' </proc/"$p"/cmdline; } 2>/dev/null | grep -qE '(airspace_sim|aircraft_agent|supervisor) ' && echo "$p"; done; }
