@@ -3,7 +3,8 @@
 # <build>/idl/atc_msg/ and are included as "atc_msg/<name>PubSubTypes.h".
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(ATC_IDL_TYPES aircraft_state speed_advisory sim_clock separation_event aircraft_lifecycle agent_roster)
+set(ATC_IDL_TYPES aircraft_state speed_advisory sim_clock separation_event aircraft_lifecycle agent_roster
+    host_announce launch_request launch_status)
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/atc_msg)
 file(MAKE_DIRECTORY ${_gen_dir})
 

@@ -1,5 +1,6 @@
 # The supervisor process: starts and watches the processes of distributed runs.
-add_library(atc_supervisor STATIC child_process.cc launch_plan.cc result_collector.cc supervisor.cc)
+add_library(atc_supervisor STATIC child_process.cc launch_plan.cc result_collector.cc supervisor.cc
+  lan/host_directory.cc lan/launch_client.cc lan/host_launcher.cc)
 target_link_libraries(atc_supervisor PUBLIC atc_wire atc_cli PRIVATE nlohmann_json::nlohmann_json atc_warnings)
 
 add_executable(supervisor main.cc)
@@ -10,3 +11,6 @@ target_link_libraries(atc_runtime_bench PRIVATE atc_supervisor nlohmann_json::nl
 
 add_executable(atc_soak soak/soak_main.cc soak/resource_monitor.cc)
 target_link_libraries(atc_soak PRIVATE atc_supervisor atc_warnings)
+
+add_executable(atc_launcher lan/launcher_main.cc)
+target_link_libraries(atc_launcher PRIVATE atc_supervisor atc_warnings)

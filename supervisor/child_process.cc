@@ -21,6 +21,7 @@ std::string build_executable(const std::string& relative) {
 }
 
 std::string ExitStatus::describe() const {
+  if (!note.empty()) return note;
   if (signal != 0) return std::string("killed by signal ") + std::to_string(signal) + " (" + strsignal(signal) + ")";
   return "exit code " + std::to_string(code);
 }
@@ -67,8 +68,8 @@ bool ChildProcess::poll() {
   struct rusage usage {};
   const pid_t r = ::wait4(pid_, &st, WNOHANG, &usage);
   if (r == pid_) {
-    status_ = WIFSIGNALED(st) ? ExitStatus{0, WTERMSIG(st), usage.ru_maxrss}
-                              : ExitStatus{WEXITSTATUS(st), 0, usage.ru_maxrss};
+    status_ = WIFSIGNALED(st) ? ExitStatus{0, WTERMSIG(st), usage.ru_maxrss, {}}
+                              : ExitStatus{WEXITSTATUS(st), 0, usage.ru_maxrss, {}};
     return true;
   }
   return false;
@@ -90,7 +91,7 @@ void ChildProcess::stop(std::chrono::milliseconds grace) {
   int st = 0;
   struct rusage usage {};
   ::wait4(pid_, &st, 0, &usage);
-  status_ = ExitStatus{0, SIGKILL, usage.ru_maxrss};
+  status_ = ExitStatus{0, SIGKILL, usage.ru_maxrss, {}};
 }
 
 }  // namespace atc

@@ -12,22 +12,15 @@
 #include <string>
 #include <vector>
 
-namespace atc {
+#include "supervisor/managed_process.h"
 
-/// How a child ended.
-struct ExitStatus {
-  int code = 0;    // exit code, valid when signal == 0
-  int signal = 0;  // terminating signal, 0 if it exited
-  long max_rss_kb = 0;  // peak resident set size (getrusage ru_maxrss)
-  bool ok() const { return signal == 0 && code == 0; }
-  std::string describe() const;
-};
+namespace atc {
 
 /// An executable of this build tree: `relative` to the build directory of
 /// the running program (build/<dir>/<program> -> build/<relative>).
 std::string build_executable(const std::string& relative);
 
-class ChildProcess final {
+class ChildProcess final : public ManagedProcess {
  public:
   /// Starts `argv[0]` with `argv`, output appended to `log_path`. Throws
   /// std::runtime_error naming the program if it cannot be started.
@@ -37,16 +30,16 @@ class ChildProcess final {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
-  pid_t pid() const { return pid_; }
-  bool running() const { return !status_.has_value(); }
-  const std::optional<ExitStatus>& status() const { return status_; }
+  pid_t pid() const override { return pid_; }
+  std::string host() const override { return ""; }
+  const std::optional<ExitStatus>& status() const override { return status_; }
 
   /// Reaps the child if it has exited (no blocking). True when it has ended.
-  bool poll();
+  bool poll() override;
   /// Sends `sig` if the child is still running.
-  void signal(int sig) const;
+  void signal(int sig) const override;
   /// SIGTERM, wait up to `grace`, then SIGKILL; reaps it.
-  void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(2000));
+  void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(2000)) override;
 
  private:
   pid_t pid_ = -1;

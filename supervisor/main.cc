@@ -42,6 +42,16 @@ int main(int argc, char** argv) {
   app.add_flag("--sim-stats", o.sim_stats, "Each airspace_sim writes round-trip and step-time figures to logs/");
   app.add_flag("--agent-traces", o.agent_traces, "Each agent writes its observations and decisions to logs/");
   app.add_flag("--quiet", o.quiet, "No progress bar");
+  app.add_option("--hosts", o.hosts,
+                 "LAN: place the agents on host launchers (atc_launcher), waiting for this many; 0: all here. "
+                 "Rule: the live host with the lowest share of its capacity in use, ties by name; "
+                 "a lost host's aircraft are placed again on the others")
+      ->check(CLI::Range(0, 1024));
+  app.add_option("--sim-host", o.sim_host, "LAN: start airspace_sim through this host's launcher");
+  app.add_option("--host-timeout", o.host_timeout_s, "LAN: seconds without an announcement before a host is lost")
+      ->check(CLI::Range(1.5, 3600.0));
+  app.add_option("--wait-hosts", o.wait_hosts_s, "LAN: seconds to wait for the launchers at start")
+      ->check(CLI::Range(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::signal(SIGINT, on_signal);

@@ -21,6 +21,7 @@
 #include "airspace_sim/util/progress_bar.h"
 #include "idl/wire/node.h"
 #include "supervisor/child_process.h"
+#include "supervisor/lan/launch_client.h"
 #include "supervisor/launch_plan.h"
 #include "supervisor/result_collector.h"
 
@@ -44,8 +45,9 @@ std::string fmt(const char* format, auto... args) {
 
 /// One aircraft's agent process and how many came before it.
 struct AgentSlot {
-  std::unique_ptr<ChildProcess> process;
+  std::unique_ptr<ManagedProcess> process;
   std::uint32_t incarnation = 0;
+  bool listed = false;  // on the roster (a remote agent once its launcher gave the pid)
 };
 
 class Supervisor {
@@ -73,6 +75,27 @@ class Supervisor {
     clock_ = node.reader<msg::SimClock>();
     advisories_ = node.reader<msg::SpeedAdvisory>();  // watched for liveliness only
     roster_ = node.writer<msg::AgentRoster>();
+    if (o_.hosts > 0 || !o_.sim_host.empty()) {
+      launchers_ = std::make_unique<LaunchClient>(node, std::chrono::milliseconds(static_cast<long>(o_.host_timeout_s * 1000)));
+      const int wanted = std::max(o_.hosts, 1);
+      if (!launchers_->wait_for_hosts(wanted, std::chrono::milliseconds(static_cast<long>(o_.wait_hosts_s * 1000)), stop_)) {
+        if (stop_.load()) return 130;
+        std::string heard;
+        for (const std::string& h : launchers_->hosts().alive()) heard += " " + h;
+        log(fmt("configuration: %d host launchers wanted, %zu answered within %g s:%s", wanted,
+                launchers_->hosts().alive().size(), o_.wait_hosts_s, heard.empty() ? " none" : heard.c_str()));
+        return 2;
+      }
+      if (!o_.sim_host.empty() && launchers_->hosts().find(o_.sim_host) == nullptr) {
+        log("configuration: --sim-host " + o_.sim_host + ": no launcher of that name answered");
+        return 2;
+      }
+      std::string names;
+      for (const std::string& h : launchers_->hosts().alive()) {
+        names += fmt(" %s(capacity %u)", h.c_str(), launchers_->hosts().find(h)->capacity);
+      }
+      log("host launchers:" + names);
+    }
     waiter_.attach(lifecycle_);
     waiter_.attach(separation_);
     waiter_.attach(clock_);
@@ -134,13 +157,14 @@ class Supervisor {
     return a;
   }
 
-  void publish_roster(AircraftId id, std::uint64_t run_id, std::uint32_t pid, std::uint32_t incarnation) {
+  void publish_roster(AircraftId id, std::uint64_t run_id, std::uint32_t pid, std::uint32_t incarnation,
+                      const std::string& host) {
     msg::AgentRoster r;
     r.aircraft_id(id);
     r.run_id(run_id);
     r.agent_pid(pid);
     r.agent_incarnation(incarnation);
-    r.host(host_name());
+    r.host(host.empty() ? host_name() : host);
     roster_.write(r);
   }
 
@@ -159,10 +183,34 @@ class Supervisor {
                      fmt("_aircraft_%03u.%u.trace.csv", id, incarnation));
     }
     AgentSlot& slot = agents[id];
-    slot.process = std::make_unique<ChildProcess>(args, log_path);
+    slot.process = start_process(msg::AIRCRAFT_AGENT, id, incarnation, run_id, args, log_path, o_.hosts > 0 ? "" : "local");
     slot.incarnation = incarnation;
-    publish_roster(id, run_id, static_cast<std::uint32_t>(slot.process->pid()), incarnation);
+    slot.listed = false;
+    list_if_started(id, run_id, slot);
     ++agents_started_;
+  }
+
+  /// The roster names an agent once its process id is known.
+  void list_if_started(AircraftId id, std::uint64_t run_id, AgentSlot& slot) {
+    if (slot.listed || slot.process->pid() == 0) return;
+    publish_roster(id, run_id, static_cast<std::uint32_t>(slot.process->pid()), slot.incarnation, slot.process->host());
+    slot.listed = true;
+  }
+
+  /// Starts argv here (`host` "local") or through a host launcher: `host`,
+  /// or "" for the placement rule (host_directory.h).
+  std::unique_ptr<ManagedProcess> start_process(msg::LaunchProgram program, std::uint32_t key, std::uint32_t incarnation,
+                                                std::uint64_t run_id, const std::vector<std::string>& argv,
+                                                const std::string& log_path, std::string host) {
+    if (host == "local") return std::make_unique<ChildProcess>(argv, log_path);
+    if (host.empty()) {
+      const std::optional<std::string> h = launchers_->hosts().place();
+      if (!h) throw std::runtime_error("no host launcher has room for another process");
+      host = *h;
+    }
+    RemoteStart r{host, run_id, key, incarnation, program, {argv.begin() + 1, argv.end()},
+                  fs::path(log_path).filename().string()};
+    return launchers_->start(r);
   }
 
   std::optional<SimulationResult> run_simulation(int index, ProgressBar& bar) {
@@ -183,11 +231,29 @@ class Supervisor {
                                      std::to_string(::getpid())});
     if (o_.realtime) sim_args.insert(sim_args.end(), {"--realtime", "--time-scale", fmt("%g", o_.time_scale)});
     if (o_.sim_stats) sim_args.insert(sim_args.end(), {"--stats", stem + "_stats.json"});
-    ChildProcess sim(sim_args, stem + ".log");
+    std::unique_ptr<ManagedProcess> sim_process;
+    try {
+      sim_process = start_process(msg::AIRSPACE_SIM, kSimProcessKey, 0, run_id, sim_args, stem + ".log",
+                                  o_.sim_host.empty() ? "local" : o_.sim_host);
+    } catch (const std::exception& e) {
+      log(fmt("simulation %d: cannot start airspace_sim: %s", index, e.what()));
+      return std::nullopt;
+    }
+    ManagedProcess& sim = *sim_process;
+    // Agents are told the simulator's pid: a remote one must report it first.
+    for (const auto until = Clock::now() + std::chrono::seconds(15); sim.pid() == 0 && !sim.poll() && Clock::now() < until;) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (sim.pid() == 0) {
+      log(fmt("simulation %d: airspace_sim on %s did not start: %s", index, sim.host().c_str(),
+              sim.status() ? sim.status()->describe().c_str() : "no answer from its launcher"));
+      return std::nullopt;
+    }
 
     const auto start = Clock::now();
     std::optional<Clock::time_point> sim_exit;
     int lost_liveliness = 0;
+    bool cannot_replace = false;
     std::vector<wire::Received<msg::AircraftLifecycle>> lifecycle;
     std::vector<wire::Received<msg::SeparationEvent>> separation;
     std::vector<wire::Received<msg::SimClock>> clock;
@@ -223,8 +289,17 @@ class Supervisor {
       for (const auto& [id, slot] : agents) {
         waiting += slot.process->running() && !collector.is_active(id) && !collector.has_ended(id) ? 1 : 0;
       }
-      if (sim.running()) {
-        for (AircraftId id : plan.due(collector.t_s(), waiting)) launch_agent(id, 0, seed, run_id, stem + "_agents.log", agents, sim.pid());
+      if (launchers_) {
+        for (const std::string& h : launchers_->pump()) log(fmt("simulation %d: host %s lost (silent for %g s)", index, h.c_str(), o_.host_timeout_s));
+      }
+      try {
+        if (sim.running()) {
+          for (AircraftId id : plan.due(collector.t_s(), waiting)) launch_agent(id, 0, seed, run_id, stem + "_agents.log", agents, sim.pid());
+        }
+        for (auto& [id, slot] : agents) list_if_started(id, run_id, slot);
+      } catch (const std::exception& e) {
+        log(fmt("simulation %d: cannot start an agent: %s", index, e.what()));
+        break;
       }
 
       // An agent that fails (non-zero exit, signal) while its aircraft has not
@@ -236,13 +311,21 @@ class Supervisor {
         const ExitStatus st = *slot.process->status();
         if (st.ok() || collector.has_ended(id) || !sim.running()) continue;
         const bool flying = collector.is_active(id);
-        log(fmt("simulation %d: agent of aircraft %u (pid %d) ended %s: %s; %sreplacement %u starting", index, id,
-                slot.process->pid(), flying ? "while its aircraft flies" : "before its aircraft entered",
-                st.describe().c_str(), flying ? "it holds speed, " : "", slot.incarnation + 1));
-        publish_roster(id, run_id, 0, slot.incarnation);
-        launch_agent(id, slot.incarnation + 1, seed, run_id, stem + "_agents.log", agents, sim.pid());
+        log(fmt("simulation %d: agent of aircraft %u (pid %d%s%s) ended %s: %s; %sreplacement %u starting", index, id,
+                slot.process->pid(), slot.process->host().empty() ? "" : " on ", slot.process->host().c_str(),
+                flying ? "while its aircraft flies" : "before its aircraft entered", st.describe().c_str(),
+                flying ? "it holds speed, " : "", slot.incarnation + 1));
+        publish_roster(id, run_id, 0, slot.incarnation, slot.process->host());
+        try {
+          launch_agent(id, slot.incarnation + 1, seed, run_id, stem + "_agents.log", agents, sim.pid());
+        } catch (const std::exception& e) {
+          log(fmt("simulation %d: cannot start a replacement agent: %s", index, e.what()));
+          cannot_replace = true;
+          break;
+        }
         ++replacements_;
       }
+      if (cannot_replace) break;
       eprosima::fastdds::dds::LivelinessChangedStatus live;
       advisories_.raw()->get_liveliness_changed_status(live);
       if (static_cast<int>(live.not_alive_count) > lost_liveliness) {
@@ -251,7 +334,7 @@ class Supervisor {
       }
 
       if (hooks_) {
-        std::map<AircraftId, ChildProcess*> processes;
+        std::map<AircraftId, ManagedProcess*> processes;
         for (auto& [id, slot] : agents) {
           if (slot.process->running()) processes[id] = slot.process.get();
         }
@@ -291,7 +374,7 @@ class Supervisor {
 
   /// Peak RSS of every agent process of a simulation, and the simulator's.
   static void write_agent_stats(const std::string& path, const std::map<AircraftId, AgentSlot>& agents,
-                                const ChildProcess& sim) {
+                                const ManagedProcess& sim) {
     std::vector<long> rss;
     for (const auto& [id, slot] : agents) {
       if (slot.process->status()) rss.push_back(slot.process->status()->max_rss_kb);
@@ -317,6 +400,7 @@ class Supervisor {
   wire::Reader<msg::SimClock> clock_;
   wire::Reader<msg::SpeedAdvisory> advisories_;
   wire::Writer<msg::AgentRoster> roster_;
+  std::unique_ptr<LaunchClient> launchers_;  // with --hosts or --sim-host
   wire::Waiter waiter_;
   long agents_started_ = 0;
   long replacements_ = 0;

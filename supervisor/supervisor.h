@@ -16,7 +16,7 @@
 
 #include "airspace_sim/episode/simulation_result.h"
 #include "airspace_sim/runner/cli_options.h"
-#include "supervisor/child_process.h"
+#include "supervisor/managed_process.h"
 
 namespace atc {
 
@@ -39,6 +39,11 @@ struct SupervisorOptions {
   bool agent_traces = false;       // each agent writes logs/sim_NNNN_aircraft_MMM.trace.csv
   bool quiet = false;
   double stop_after_s = 0.0;       // > 0: start no simulation after this much wall time (soak)
+  // LAN (host launchers, see supervisor/lan/): 0 hosts runs everything here.
+  int hosts = 0;                   // place agents on host launchers; wait for this many
+  std::string sim_host;            // start airspace_sim through this host's launcher ("" : here)
+  double host_timeout_s = 5.0;     // a launcher silent this long is lost: its processes are re-placed
+  double wait_hosts_s = 30.0;      // at start, wait this long for the launchers
 };
 
 /// Counts over a whole run.
@@ -56,7 +61,7 @@ class RunHooks {
   virtual ~RunHooks() = default;
   /// Every turn of the supervision loop (about every 20 ms): the agent
   /// processes of the running simulation, by aircraft.
-  virtual void on_tick(int /*sim_index*/, const std::map<AircraftId, ChildProcess*>& /*agents*/) {}
+  virtual void on_tick(int /*sim_index*/, const std::map<AircraftId, ManagedProcess*>& /*agents*/) {}
   /// After each simulation (result null if it failed).
   virtual void on_simulation_end(int /*sim_index*/, const SimulationResult* /*result*/,
                                  const SupervisorCounters& /*so_far*/) {}

@@ -9,6 +9,9 @@
 #include "atc_msg/separation_eventPubSubTypes.h"
 #include "atc_msg/sim_clockPubSubTypes.h"
 #include "atc_msg/speed_advisoryPubSubTypes.h"
+#include "atc_msg/host_announcePubSubTypes.h"
+#include "atc_msg/launch_requestPubSubTypes.h"
+#include "atc_msg/launch_statusPubSubTypes.h"
 
 namespace atc::wire {
 
@@ -30,6 +33,9 @@ ATC_TOPIC(SpeedAdvisory, "atc/speed_advisory", "speed_advisory")
 ATC_TOPIC(SeparationEvent, "atc/separation_event", "separation_event")
 ATC_TOPIC(AircraftLifecycle, "atc/aircraft_lifecycle", "aircraft_lifecycle")
 ATC_TOPIC(AgentRoster, "atc/agent_roster", "agent_roster")
+ATC_TOPIC(HostAnnounce, "atc/host_announce", "host_announce")
+ATC_TOPIC(LaunchRequest, "atc/launch_request", "launch_request")
+ATC_TOPIC(LaunchStatus, "atc/launch_status", "launch_status")
 #undef ATC_TOPIC
 
 }  // namespace atc::wire

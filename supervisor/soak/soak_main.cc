@@ -57,7 +57,7 @@ class Faults final : public atc::RunHooks {
       : kinds_(std::move(kinds)), every_s_(every_s), stop_s_(stop_s), loss_pct_(loss_pct), loss_s_(loss_s),
         seed_(seed), next_(Clock::now() + seconds(every_s)) {}
 
-  void on_tick(int sim, const std::map<atc::AircraftId, atc::ChildProcess*>& agents) override {
+  void on_tick(int sim, const std::map<atc::AircraftId, atc::ManagedProcess*>& agents) override {
     const auto now = Clock::now();
     if (stopped_pid_ > 0 && now >= resume_at_) {
       ::kill(stopped_pid_, SIGCONT);  // one of this run's agents, by PID

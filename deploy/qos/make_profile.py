@@ -1,0 +1,177 @@
+#!/usr/bin/env python3
+"""Writes one QoS profile file from profile_template.xml.in.
+
+Every profile has the same topics; two things vary:
+  --surveillance clean|noisy|lossy   the state reader's error model
+  --transport loopback|lan           where packets go
+For a LAN (one file per host), the interface is always named, never "all":
+  --interface IP                     this host's address (the only one used)
+  --discovery multicast              SPDP multicast on that interface
+  --discovery peers:IP,IP,...        unicast to the listed hosts (no multicast)
+  --discovery server:IP:PORT         Fast DDS discovery server (fast-discovery-server -i 0)
+
+  make_profile.py --name lan --surveillance clean --transport lan \\
+      --interface 10.201.0.1 --discovery peers:10.201.0.1,10.201.0.2 --out lan.xml
+"""
+import argparse
+import ipaddress
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+SURVEILLANCE = {
+    "clean": ("perfect surveillance",
+              dict(position_sigma_m=0, speed_sigma_mps=0, loss_probability=0, delay_updates=0, max_coast_updates=5, seed=0)),
+    "noisy": ("radar-like measurement errors: 500 m position and 2.5 m/s speed (1 sigma)",
+              dict(position_sigma_m=500, speed_sigma_mps=2.5, loss_probability=0, delay_updates=0, max_coast_updates=5, seed=1)),
+    "lossy": ("20% of radar updates lost (tracks coast up to 5 updates) and every report one update (12 s) late",
+              dict(position_sigma_m=0, speed_sigma_mps=0, loss_probability=0.2, delay_updates=1, max_coast_updates=5, seed=2)),
+}
+
+# Fast DDS's default GUID prefix of discovery server 0 (fast-discovery-server -i 0).
+SERVER0_PREFIX = "44.53.00.5f.45.50.52.4f.53.49.4d.41"
+
+PORTS = """        <port>
+          <portBase>7400</portBase>
+          <domainIDGain>500</domainIDGain>
+          <participantIDGain>2</participantIDGain>
+        </port>"""
+
+LEASE = """            <!-- A vanished participant is dropped after 4 s. -->
+            <leaseDuration><sec>4</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>"""
+
+
+def locator(ip, port=None):
+    p = f"<port>{port}</port>" if port is not None else ""
+    return f"<locator><udpv4><address>{ip}</address>{p}</udpv4></locator>"
+
+
+def participant(transport_id, whitelist_ip, peers_range, discovery, lists, comment):
+    return f"""    <!-- {comment} -->
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>{transport_id}</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>{whitelist_ip}</address></interfaceWhiteList>
+        <maxInitialPeersRange>{peers_range}</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="atc_participant">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>{transport_id}</transport_id></userTransports>
+        <builtin>
+          <discovery_config>
+{discovery}{LEASE}
+          </discovery_config>
+{lists}
+        </builtin>
+{PORTS}
+{"        <defaultUnicastLocatorList>" + chr(10) + "          " + locator(whitelist_ip) + chr(10) + "        </defaultUnicastLocatorList>"}
+      </rtps>
+    </participant>"""
+
+
+def loopback():
+    lists = f"""          <initialPeersList>
+            {locator("127.0.0.1")}
+          </initialPeersList>
+          <metatrafficUnicastLocatorList>
+            {locator("127.0.0.1")}
+          </metatrafficUnicastLocatorList>"""
+    comment = """One host: UDP on 127.0.0.1 only. The built-in transports are off (they
+         would add shared memory and every network card), discovery is unicast
+         to the loopback ports of the first 245 participants of the domain:
+         nothing leaves this host and no multicast is sent. With the port
+         gains below a domain owns 500 ports (7400 + 500 d ...), room for 245
+         participants without touching the next domain's ports; domain ids
+         are therefore limited to 0..115."""
+    return participant("atc_loopback", "127.0.0.1", 245, "", lists, comment), "every packet stays on this host"
+
+
+def ip(text, what):
+    try:
+        return str(ipaddress.IPv4Address(text))
+    except ValueError:
+        sys.exit(f"make_profile.py: {what}: '{text}' is not an IPv4 address")
+
+
+def lan(interface, discovery):
+    interface = ip(interface, "--interface")
+    unicast = f"""          <metatrafficUnicastLocatorList>
+            {locator(interface)}
+          </metatrafficUnicastLocatorList>"""
+    if discovery == "multicast":
+        lists = unicast + f"""
+          <metatrafficMulticastLocatorList>
+            {locator("239.255.0.1")}
+          </metatrafficMulticastLocatorList>"""
+        return (participant("atc_lan", interface, 245, "", lists,
+                            f"LAN: UDP on {interface} only; discovery by SPDP multicast (239.255.0.1) on that interface."),
+                f"UDP on {interface} only, multicast discovery")
+    if discovery.startswith("peers:"):
+        peers = [ip(p, "--discovery peers") for p in discovery[len("peers:"):].split(",") if p]
+        if not peers:
+            sys.exit("make_profile.py: --discovery peers: give at least one IP (peers:IP,IP,...)")
+        lists = "          <initialPeersList>\n" + "".join(f"            {locator(p)}\n" for p in peers) + \
+            "          </initialPeersList>\n" + unicast
+        return (participant("atc_lan", interface, 245, "", lists,
+                            f"LAN: UDP on {interface} only; discovery unicast to the first 245 participants of each of "
+                            f"{', '.join(peers)}; no multicast is sent."),
+                f"UDP on {interface} only, discovery by initial peers {','.join(peers)}")
+    if discovery.startswith("server:"):
+        addr, _, port = discovery[len("server:"):].rpartition(":")
+        addr = ip(addr, "--discovery server")
+        if not port.isdigit() or not 0 < int(port) < 65536:
+            sys.exit(f"make_profile.py: --discovery server: '{port}' is not a port (server:IP:PORT)")
+        disc = f"""            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="{SERVER0_PREFIX}">
+                <metatrafficUnicastLocatorList>
+                  {locator(addr, int(port))}
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+"""
+        return (participant("atc_lan", interface, 245, disc, unicast,
+                            f"LAN: UDP on {interface} only; discovery through the server {addr}:{port} "
+                            f"(fast-discovery-server -i 0); no multicast is sent."),
+                f"UDP on {interface} only, discovery server {addr}:{port}")
+    sys.exit(f"make_profile.py: --discovery: '{discovery}' is not multicast, peers:IP,... or server:IP:PORT")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--name", required=True)
+    ap.add_argument("--surveillance", choices=sorted(SURVEILLANCE), default="clean")
+    ap.add_argument("--transport", choices=["loopback", "lan"], default="loopback")
+    ap.add_argument("--interface", help="LAN: this host's IPv4 address")
+    ap.add_argument("--discovery", help="LAN: multicast | peers:IP,... | server:IP:PORT")
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    if a.transport == "lan":
+        if not a.interface or not a.discovery:
+            sys.exit("make_profile.py: --transport lan needs --interface IP and --discovery")
+        part, where = lan(a.interface, a.discovery)
+    else:
+        if a.interface or a.discovery:
+            sys.exit("make_profile.py: --interface and --discovery are for --transport lan")
+        part, where = loopback()
+    summary, props = SURVEILLANCE[a.surveillance]
+    prop_xml = "\n".join(f"          <property><name>atc.surveillance.{k}</name><value>{v}</value></property>"
+                         for k, v in props.items())
+    with open(os.path.join(HERE, "profile_template.xml.in")) as f:
+        t = f.read()
+    t = (t.replace("@NAME@", a.name).replace("@SUMMARY@", f"{summary}; {where}.")
+         .replace("@SURVEILLANCE@", prop_xml).replace("@PARTICIPANT@", part))
+    tmp = a.out + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(t)
+    os.replace(tmp, a.out)  # never a half-written profile
+
+
+if __name__ == "__main__":
+    main()

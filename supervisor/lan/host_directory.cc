@@ -1,0 +1,66 @@
+#include "supervisor/lan/host_directory.h"
+
+#include <algorithm>
+
+namespace atc {
+
+void HostDirectory::heard(const std::string& name, std::uint32_t pid, std::uint64_t incarnation,
+                          std::uint32_t capacity, std::uint32_t running, Clock::time_point now) {
+  auto [it, fresh] = hosts_.try_emplace(name);
+  HostInfo& h = it->second;
+  if (!fresh && h.lost) return;
+  if (fresh) h.name = name;
+  if (!fresh && h.launcher_incarnation != incarnation) {
+    // Restarted within the timeout: whatever it ran is gone; the supervision
+    // loop learns that from the statuses (or their absence) of its processes.
+    h.placed = 0;
+  }
+  h.launcher_pid = pid;
+  h.launcher_incarnation = incarnation;
+  h.capacity = capacity;
+  h.running_reported = running;
+  h.last_heard = now;
+}
+
+std::vector<std::string> HostDirectory::expire(Clock::time_point now) {
+  std::vector<std::string> lost;
+  for (auto& [name, h] : hosts_) {
+    if (!h.lost && now - h.last_heard > timeout_) {
+      h.lost = true;
+      lost.push_back(name);
+    }
+  }
+  return lost;
+}
+
+std::optional<std::string> HostDirectory::place() const {
+  const HostInfo* best = nullptr;
+  for (const auto& [name, h] : hosts_) {  // in name order: ties keep the first
+    if (h.lost || h.capacity == 0 || h.placed >= static_cast<int>(h.capacity)) continue;
+    if (best == nullptr || static_cast<double>(h.placed) / h.capacity < static_cast<double>(best->placed) / best->capacity) {
+      best = &h;
+    }
+  }
+  if (best == nullptr) return std::nullopt;
+  return best->name;
+}
+
+void HostDirectory::placed(const std::string& host, int delta) {
+  auto it = hosts_.find(host);
+  if (it != hosts_.end()) it->second.placed = std::max(0, it->second.placed + delta);
+}
+
+const HostInfo* HostDirectory::find(const std::string& name) const {
+  auto it = hosts_.find(name);
+  return it == hosts_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> HostDirectory::alive() const {
+  std::vector<std::string> names;
+  for (const auto& [name, h] : hosts_) {
+    if (!h.lost) names.push_back(name);
+  }
+  return names;
+}
+
+}  // namespace atc

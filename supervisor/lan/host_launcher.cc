@@ -1,0 +1,223 @@
+#include "supervisor/lan/host_launcher.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "airspace_sim/random/counter_rng.h"
+#include "airspace_sim/util/log.h"
+#include "idl/wire/node.h"
+#include "supervisor/child_process.h"
+#include "supervisor/lan/launch_client.h"
+
+namespace atc {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct Child {
+  std::uint64_t run_id = 0;
+  std::uint32_t incarnation = 0;
+  std::unique_ptr<ChildProcess> process;
+};
+
+class Launcher {
+ public:
+  Launcher(const LauncherOptions& o, const std::atomic<bool>& stop)
+      : o_(o),
+        stop_(stop),
+        sim_binary_(o.sim_binary.empty() ? build_executable("airspace_sim/airspace_sim") : o.sim_binary),
+        agent_binary_(o.agent_binary.empty() ? build_executable("aircraft_agent/aircraft_agent") : o.agent_binary) {
+    if (o.host.empty() || o.host.size() > 64) throw std::invalid_argument("--host: a name of 1 to 64 characters");
+    for (const std::string& b : {sim_binary_, agent_binary_}) {
+      if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
+    }
+    fs::create_directories(o.log_dir);
+    // Differs per start on any host: supervisors ignore a restarted
+    // launcher's old processes, and it ignores requests for its old self.
+    incarnation_ = CounterRng::derive_key(static_cast<std::uint64_t>(::getpid()), RngPurpose::kSeedDerivation,
+                                          static_cast<std::uint64_t>(Clock::now().time_since_epoch().count()), 0);
+  }
+
+  int run() {
+    wire::Node node({o_.domain, o_.qos, "atc_launcher " + o_.host});
+    announce_ = node.writer<msg::HostAnnounce>();
+    status_ = node.writer<msg::LaunchStatus>();
+    requests_ = node.reader<msg::LaunchRequest>();
+    waiter_.attach(requests_);
+    log(fmt("host %s, capacity %d, domain %d, QoS %s, logs in %s", o_.host.c_str(), o_.capacity, o_.domain,
+            o_.qos.c_str(), o_.log_dir.c_str()));
+    auto next_announce = Clock::now();
+    bool supervised = false;
+    std::vector<wire::Received<msg::LaunchRequest>> requests;
+    while (!stop_.load()) {
+      requests.clear();
+      requests_.take(requests);
+      for (const auto& r : requests) handle(r.data);
+      reap();
+      // A supervisor that is gone no longer stops what it started: do it here.
+      eprosima::fastdds::dds::LivelinessChangedStatus live;
+      requests_.raw()->get_liveliness_changed_status(live);
+      if (live.alive_count > 0) supervised = true;
+      if (supervised && live.alive_count == 0 && !children_.empty()) {
+        log(fmt("no live supervisor: stopping %zu processes", children_.size()));
+        stop_all();
+        supervised = false;
+      }
+      if (Clock::now() >= next_announce) {
+        publish_announce();
+        next_announce = Clock::now() + std::chrono::seconds(1);
+      }
+      waiter_.wait(std::chrono::milliseconds(50));
+    }
+    log("stopping");
+    stop_all();
+    wire::exit_without_goodbye(0);  // see node.h: peers drop it after its lease
+  }
+
+ private:
+  static std::string fmt(const char* format, auto... args) {
+    char buf[1024];
+    std::snprintf(buf, sizeof buf, format, args...);
+    return buf;
+  }
+  void log(const std::string& m) const { log_line("atc_launcher", m); }
+
+  void publish_announce() {
+    msg::HostAnnounce a;
+    a.host(o_.host);
+    a.launcher_pid(static_cast<std::uint32_t>(::getpid()));
+    a.launcher_incarnation(incarnation_);
+    a.capacity(static_cast<std::uint32_t>(o_.capacity));
+    a.running(static_cast<std::uint32_t>(children_.size()));
+    a.announce_seq(++announce_seq_);
+    announce_.write(a);
+  }
+
+  void publish(const msg::LaunchRequest& r, msg::LaunchState state, const Child* c, const std::string& reason) {
+    msg::LaunchStatus s;
+    s.host(o_.host);
+    s.process_key(r.process_key());
+    s.run_id(r.run_id());
+    s.incarnation(r.incarnation());
+    s.state(state);
+    if (c != nullptr && c->process) {
+      s.pid(static_cast<std::uint32_t>(c->process->pid()));
+      if (const auto& st = c->process->status()) {
+        s.exit_code(st->code);
+        s.exit_signal(st->signal);
+        s.max_rss_kb(st->max_rss_kb);
+      }
+    }
+    s.reason(reason);
+    status_.write(s);
+  }
+
+  void handle(const msg::LaunchRequest& r) {
+    if (r.host().to_string() != o_.host || r.launcher_incarnation() != incarnation_) return;  // not for this launcher
+    auto it = children_.find(r.process_key());
+    const bool same = it != children_.end() && it->second.run_id == r.run_id() && it->second.incarnation == r.incarnation();
+    if (r.action() == msg::START) {
+      if (same) return;  // a repeated request
+      if (it != children_.end()) {  // an earlier run's or incarnation's process: superseded
+        end_child(it);
+      }
+      start(r);
+    } else if (same && r.action() == msg::SIGNAL) {
+      it->second.process->signal(static_cast<int>(r.signal_number()));
+    } else if (same && r.action() == msg::RELEASE) {
+      end_child(it);
+    }
+  }
+
+  void start(const msg::LaunchRequest& r) {
+    const std::string name = r.log_name().to_string();
+    if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") {
+      publish(r, msg::REFUSED, nullptr, "log_name must be a plain file name");
+      return;
+    }
+    if (static_cast<int>(children_.size()) >= o_.capacity) {
+      publish(r, msg::REFUSED, nullptr, fmt("at capacity (%d processes)", o_.capacity));
+      return;
+    }
+    std::vector<std::string> argv{r.program() == msg::AIRSPACE_SIM ? sim_binary_ : agent_binary_};
+    for (std::size_t i = 0; i < r.args().size(); ++i) {
+      const std::string a = r.args()[i].to_string();
+      argv.push_back(a);
+      // This host's profile and domain, whatever the supervisor's are.
+      if ((a == "--qos" || a == "--domain") && i + 1 < r.args().size()) {
+        argv.push_back(a == "--qos" ? o_.qos : std::to_string(o_.domain));
+        ++i;
+      }
+    }
+    try {
+      const fs::path dir = fs::path(o_.log_dir) / fmt("run_%llu", static_cast<unsigned long long>(r.run_id()));
+      fs::create_directories(dir);
+      Child c{r.run_id(), r.incarnation(), std::make_unique<ChildProcess>(argv, (dir / name).string())};
+      log(fmt("started %s for run %llu, key %u.%u (pid %d)", r.program() == msg::AIRSPACE_SIM ? "airspace_sim" : "aircraft_agent",
+              static_cast<unsigned long long>(r.run_id()), r.process_key(), r.incarnation(), c.process->pid()));
+      auto [it, ok] = children_.emplace(r.process_key(), std::move(c));
+      requests_of_[r.process_key()] = r;
+      publish(r, msg::STARTED, &it->second, "");
+    } catch (const std::exception& e) {
+      publish(r, msg::REFUSED, nullptr, e.what());
+    }
+  }
+
+  void end_child(std::map<std::uint32_t, Child>::iterator it) {
+    it->second.process->stop();
+    publish(requests_of_[it->first], msg::ENDED, &it->second, "");
+    requests_of_.erase(it->first);
+    children_.erase(it);
+  }
+
+  void reap() {
+    for (auto it = children_.begin(); it != children_.end();) {
+      if (it->second.process->poll()) {
+        publish(requests_of_[it->first], msg::ENDED, &it->second, "");
+        requests_of_.erase(it->first);
+        it = children_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  void stop_all() {
+    for (auto& [key, c] : children_) c.process->signal(SIGTERM);  // all at once, then wait for each
+    while (!children_.empty()) end_child(children_.begin());
+  }
+
+  const LauncherOptions& o_;
+  const std::atomic<bool>& stop_;
+  std::string sim_binary_, agent_binary_;
+  std::uint64_t incarnation_ = 0;
+  std::uint64_t announce_seq_ = 0;
+  wire::Writer<msg::HostAnnounce> announce_;
+  wire::Writer<msg::LaunchStatus> status_;
+  wire::Reader<msg::LaunchRequest> requests_;
+  wire::Waiter waiter_;
+  std::map<std::uint32_t, Child> children_;              // by process key
+  std::map<std::uint32_t, msg::LaunchRequest> requests_of_;  // the START of each child
+};
+
+}  // namespace
+
+int run_launcher(const LauncherOptions& options, const std::atomic<bool>& stop) {
+  std::unique_ptr<Launcher> l;
+  try {
+    l = std::make_unique<Launcher>(options, stop);
+  } catch (const std::exception& e) {
+    log_line("atc_launcher", std::string("configuration: ") + e.what());
+    return 2;
+  }
+  return l->run();
+}
+
+}  // namespace atc

@@ -1,0 +1,155 @@
+#include "supervisor/lan/launch_client.h"
+
+#include <signal.h>
+
+#include <stdexcept>
+#include <thread>
+
+namespace atc {
+
+/// A process started by a host launcher. Its state is what the launcher
+/// reported; if the host is lost, it is ended with a note.
+class RemoteProcess final : public ManagedProcess {
+ public:
+  RemoteProcess(LaunchClient& client, LaunchClient::Key key) : client_(client), key_(std::move(key)) {}
+  ~RemoteProcess() override {
+    if (running()) stop();
+    client_.release(key_);
+  }
+
+  pid_t pid() const override { return tracked().pid; }
+  std::string host() const override { return std::get<0>(key_); }
+  const std::optional<ExitStatus>& status() const override { return tracked().status; }
+  bool poll() override {
+    client_.pump();
+    return !running();
+  }
+  void signal(int sig) const override {
+    if (running()) client_.request(tracked(), msg::SIGNAL, sig);
+  }
+  void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(2000)) override {
+    for (int sig : {SIGTERM, SIGKILL}) {
+      if (!running()) return;
+      signal(sig);
+      const auto until = LaunchClient::Clock::now() + (sig == SIGTERM ? grace : std::chrono::milliseconds(3000));
+      while (running() && LaunchClient::Clock::now() < until) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        client_.pump();
+      }
+    }
+    if (running()) {
+      client_.tracked_.at(key_).status = ExitStatus{0, SIGKILL, 0, "no answer from host " + host() + " to SIGKILL"};
+      client_.hosts_.placed(host(), -1);
+    }
+  }
+
+ private:
+  const LaunchClient::Tracked& tracked() const { return client_.tracked_.at(key_); }
+  LaunchClient& client_;
+  LaunchClient::Key key_;
+};
+
+LaunchClient::LaunchClient(wire::Node& node, std::chrono::milliseconds host_timeout)
+    : hosts_(host_timeout),
+      requests_(node.writer<msg::LaunchRequest>()),
+      statuses_(node.reader<msg::LaunchStatus>()),
+      announces_(node.reader<msg::HostAnnounce>()) {}
+
+std::vector<std::string> LaunchClient::pump() {
+  const auto now = Clock::now();
+  std::vector<wire::Received<msg::HostAnnounce>> announces;
+  announces_.take(announces);
+  for (const auto& a : announces) {
+    if (!wire::written_by(a.writer, a.data.launcher_pid())) {
+      ++foreign_;
+      continue;
+    }
+    hosts_.heard(a.data.host().to_string(), a.data.launcher_pid(), a.data.launcher_incarnation(), a.data.capacity(),
+                 a.data.running(), now);
+  }
+  std::vector<wire::Received<msg::LaunchStatus>> statuses;
+  statuses_.take(statuses);
+  for (const auto& s : statuses) {
+    const std::string host = s.data.host().to_string();
+    const HostInfo* h = hosts_.find(host);
+    if (h == nullptr || !wire::written_by(s.writer, h->launcher_pid)) {
+      ++foreign_;
+      continue;
+    }
+    auto it = tracked_.find(Key{host, s.data.process_key(), s.data.run_id(), s.data.incarnation()});
+    if (it == tracked_.end() || it->second.status) continue;  // an earlier run's or incarnation's news
+    Tracked& t = it->second;
+    if (s.data.state() == msg::STARTED) {
+      t.pid = static_cast<pid_t>(s.data.pid());
+    } else if (s.data.state() == msg::ENDED) {
+      t.status = ExitStatus{static_cast<int>(s.data.exit_code()), static_cast<int>(s.data.exit_signal()),
+                            static_cast<long>(s.data.max_rss_kb()), {}};
+      hosts_.placed(t.start.host, -1);
+    } else {
+      t.status = ExitStatus{127, 0, 0, "refused by host " + t.start.host + ": " + s.data.reason().to_string()};
+      hosts_.placed(t.start.host, -1);
+    }
+  }
+  const std::vector<std::string> lost = hosts_.expire(now);
+  for (const std::string& host : lost) {
+    for (auto& [key, t] : tracked_) {
+      if (std::get<0>(key) == host && !t.status) t.status = ExitStatus{0, SIGKILL, 0, "host " + host + " lost (no announcement)"};
+    }
+  }
+  return lost;
+}
+
+bool LaunchClient::wait_for_hosts(int n, std::chrono::milliseconds timeout, const std::atomic<bool>& stop) {
+  const auto until = Clock::now() + timeout;
+  while (!stop.load() && Clock::now() < until) {
+    pump();
+    if (static_cast<int>(hosts_.alive().size()) >= n) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+std::unique_ptr<ManagedProcess> LaunchClient::start(const RemoteStart& s) {
+  const HostInfo* h = hosts_.find(s.host);
+  if (h == nullptr || h->lost) throw std::invalid_argument("host " + s.host + " is not available");
+  // The wire's bounds (launch_request.idl): refuse rather than truncate.
+  if (s.args.size() > 128) throw std::invalid_argument("more than 128 arguments for a remote process");
+  for (const std::string& a : s.args) {
+    if (a.size() > 512) throw std::invalid_argument("a remote process argument is longer than 512 characters: " + a.substr(0, 40) + "...");
+  }
+  if (s.log_name.size() > 128) throw std::invalid_argument("log file name longer than 128 characters: " + s.log_name);
+  const Key key{s.host, s.process_key, s.run_id, s.incarnation};
+  Tracked& t = tracked_[key];
+  t = Tracked{s, h->launcher_incarnation, 0, std::nullopt};
+  hosts_.placed(s.host, +1);
+  request(t, msg::START, 0);
+  return std::make_unique<RemoteProcess>(*this, key);
+}
+
+void LaunchClient::request(const Tracked& t, msg::LaunchAction action, int sig) {
+  msg::LaunchRequest r;
+  r.host(t.start.host);
+  r.process_key(t.start.process_key);
+  r.run_id(t.start.run_id);
+  r.incarnation(t.start.incarnation);
+  r.launcher_incarnation(t.launcher_incarnation);
+  r.program(t.start.program);
+  r.action(action);
+  r.signal_number(sig);
+  if (action == msg::START) {
+    std::vector<eprosima::fastrtps::fixed_string<512>> args(t.start.args.begin(), t.start.args.end());
+    r.args(args);
+    r.log_name(t.start.log_name);
+  }
+  requests_.write(r);
+}
+
+void LaunchClient::release(const Key& key) {
+  auto it = tracked_.find(key);
+  if (it == tracked_.end()) return;
+  const HostInfo* h = hosts_.find(std::get<0>(key));
+  if (h != nullptr && !h->lost) request(it->second, msg::RELEASE, 0);
+  tracked_.erase(it);
+}
+
+}  // namespace atc

@@ -1,0 +1,80 @@
+#pragma once
+/// @file
+/// The supervisor's side of the host launchers: hears their announcements
+/// (HostDirectory), asks them to start, signal and release processes
+/// (atc/launch_request) and follows what became of each (atc/launch_status).
+/// A RemoteProcess is one such process behind the ManagedProcess interface,
+/// so the supervision loop treats local and remote processes alike.
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "idl/wire/node.h"
+#include "supervisor/lan/host_directory.h"
+#include "supervisor/managed_process.h"
+
+namespace atc {
+
+class RemoteProcess;
+
+/// process_key of the simulator (agents use their aircraft id).
+inline constexpr std::uint32_t kSimProcessKey = 0xFFFFFFFFu;
+
+struct RemoteStart {
+  std::string host;
+  std::uint64_t run_id = 0;
+  std::uint32_t process_key = 0;
+  std::uint32_t incarnation = 0;
+  msg::LaunchProgram program = msg::AIRCRAFT_AGENT;
+  std::vector<std::string> args;  // argv[1..]
+  std::string log_name;           // a file name in the launcher's log directory
+};
+
+class LaunchClient final {
+ public:
+  using Clock = std::chrono::steady_clock;
+  LaunchClient(wire::Node& node, std::chrono::milliseconds host_timeout);
+
+  /// Takes announcements and statuses, expires silent hosts (what ran there
+  /// is ended with a note). Returns the hosts lost by this call.
+  std::vector<std::string> pump();
+  /// Pumps until `n` hosts are alive; false on timeout or stop.
+  bool wait_for_hosts(int n, std::chrono::milliseconds timeout, const std::atomic<bool>& stop);
+
+  HostDirectory& hosts() { return hosts_; }
+  /// Launch statuses from processes other than the host's launcher.
+  long foreign() const { return foreign_; }
+
+  /// Asks `s.host` to start a process; throws std::invalid_argument if the
+  /// host is unknown or lost.
+  std::unique_ptr<ManagedProcess> start(const RemoteStart& s);
+
+ private:
+  friend class RemoteProcess;  // its state lives here, updated by pump()
+  struct Tracked {
+    RemoteStart start;
+    std::uint64_t launcher_incarnation = 0;
+    pid_t pid = 0;
+    std::optional<ExitStatus> status;
+  };
+  using Key = std::tuple<std::string, std::uint32_t, std::uint64_t, std::uint32_t>;  // host, process, run, incarnation
+
+  void request(const Tracked& t, msg::LaunchAction action, int sig);
+  void release(const Key& key);
+
+  HostDirectory hosts_;
+  wire::Writer<msg::LaunchRequest> requests_;
+  wire::Reader<msg::LaunchStatus> statuses_;
+  wire::Reader<msg::HostAnnounce> announces_;
+  std::map<Key, Tracked> tracked_;
+  long foreign_ = 0;
+};
+
+}  // namespace atc

@@ -1,0 +1,44 @@
+// atc_launcher: one per host of a LAN run (see host_launcher.h).
+//
+//   atc_launcher --host h1 --capacity 64 --domain 0 --qos /etc/atc/lan.xml --log-dir /var/log/atc
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+
+#include "airspace_sim/util/log.h"
+#include "idl/wire/node.h"
+#include "idl/wire/qos_profile.h"
+#include "supervisor/lan/host_launcher.h"
+
+namespace {
+std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: stop every process started here, then exit
+extern "C" void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  atc::LauncherOptions o;
+  std::string qos;
+  CLI::App app{"atc_launcher: announces this host to supervisors over DDS and starts airspace_sim and\n"
+               "aircraft_agent processes when they ask. One per host; no SSH needed.\n"
+               "Example: atc_launcher --host h1 --capacity 64 --qos lan.xml --log-dir /tmp/atc-h1"};
+  app.add_option("--host", o.host, "Name of this host for placement")->required();
+  app.add_option("--capacity", o.capacity, "Processes it runs at once")->check(CLI::Range(1, 4096));
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, atc::wire::kMaxDomainId));
+  app.add_option("--qos", qos, std::string("QoS profile of this host (default $") + atc::wire::kQosEnvVar +
+                                   " or deploy/qos/clean.xml)");
+  app.add_option("--log-dir", o.log_dir, "Directory of the started processes' output")->required();
+  app.add_option("--sim-binary", o.sim_binary, "airspace_sim executable (default: this build's)");
+  app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: this build's)");
+  CLI11_PARSE(app, argc, argv);
+  o.qos = atc::wire::resolve_qos_profile(qos);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  int code = 1;
+  try {
+    code = atc::run_launcher(o, g_stop);
+  } catch (const std::exception& e) {
+    atc::log_line("atc_launcher", std::string("error: ") + e.what());
+  }
+  atc::wire::exit_without_goodbye(code);  // see node.h: peers drop it after its lease
+}
