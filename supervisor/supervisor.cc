@@ -24,6 +24,7 @@
 #include "supervisor/lan/launch_client.h"
 #include "supervisor/launch_plan.h"
 #include "supervisor/result_collector.h"
+#include "supervisor/run_state.h"
 
 namespace atc {
 namespace {
@@ -65,7 +66,7 @@ class Supervisor {
       if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
     }
     if (o.out_dir.empty()) throw std::invalid_argument("--out: an output directory is required");
-    fs::create_directories(fs::path(o.out_dir) / "logs");
+    fs::create_directories(o.out_dir);
   }
 
   int run() {
@@ -411,8 +412,10 @@ class Supervisor {
 
 int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& stop, RunHooks* hooks) {
   std::unique_ptr<Supervisor> s;
+  std::unique_ptr<RunStateFile> state;
   try {
     s = std::make_unique<Supervisor>(options, stop, hooks);  // every check before anything starts
+    state = std::make_unique<RunStateFile>(options.out_dir);
   } catch (const ScenarioError& e) {
     log_line("supervisor", std::string("configuration: ") + e.what());
     return 2;
@@ -420,7 +423,10 @@ int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& st
     log_line("supervisor", std::string("configuration: ") + e.what());
     return 2;
   }
-  return s->run();
+  if (!state->recovered().empty()) log_line("supervisor", "earlier " + state->recovered());
+  const int code = s->run();
+  state->finish(code);
+  return code;
 }
 
 }  // namespace atc

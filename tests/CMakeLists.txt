@@ -42,10 +42,16 @@ add_executable(atc_rogue runtime/rogue_publisher.cc)
 target_link_libraries(atc_rogue PRIVATE atc_wire CLI11::CLI11 atc_warnings)
 
 # Multi-process tests: real processes over real DDS, one domain id each.
-foreach(_t lockstep_equals_inprocess noise_profile kill_agent sigterm bad_config foreign_input realtime_deadline)
+foreach(_t lockstep_equals_inprocess noise_profile kill_agent sigterm bad_config foreign_input realtime_deadline
+    supervisor_restart)
   add_test(NAME runtime.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/${_t}_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(runtime.${_t} PROPERTIES TIMEOUT 300 LABELS runtime)
 endforeach()
+
+# The test LAN of network namespaces (deploy/lan/netns_lan.sh), no DDS: root
+# only, skipped (exit 77) otherwise.
+add_test(NAME lan.netns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/netns_lan_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(lan.netns PROPERTIES TIMEOUT 300 LABELS runtime SKIP_RETURN_CODE 77)
 
 # The experiment pipeline on a reduced grid: cells, ranges, kill and resume,
 # distributed = in-process.
