@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 
 #include "airspace_sim/util/log.h"
 #include "idl/wire/node.h"
@@ -27,11 +28,15 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, atc::wire::kMaxDomainId));
   app.add_option("--qos", qos, std::string("QoS profile of this host (default $") + atc::wire::kQosEnvVar +
                                    " or deploy/qos/clean.xml)");
-  app.add_option("--log-dir", o.log_dir, "Directory of the started processes' output")->required();
+  app.add_option("--log-dir", o.log_dir, "Directory of the started processes' output (default: $TMPDIR/atc-launcher-HOST)");
   app.add_option("--sim-binary", o.sim_binary, "airspace_sim executable (default: this build's)");
   app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: this build's)");
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);
+  if (o.log_dir.empty()) {
+    const char* tmp = std::getenv("TMPDIR");
+    o.log_dir = std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/atc-launcher-" + o.host;
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   int code = 1;
