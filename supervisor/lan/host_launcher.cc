@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "airspace_sim/random/counter_rng.h"
@@ -54,7 +55,8 @@ class Launcher {
     log(fmt("host %s, capacity %d, domain %d, QoS %s, logs in %s", o_.host.c_str(), o_.capacity, o_.domain,
             o_.qos.c_str(), o_.log_dir.c_str()));
     auto next_announce = Clock::now();
-    bool supervised = false;
+    bool supervised = false;  // a supervisor's request writer was alive
+    std::optional<Clock::time_point> unsupervised_since;
     std::vector<wire::Received<msg::LaunchRequest>> requests;
     while (!stop_.load()) {
       requests.clear();
@@ -64,11 +66,18 @@ class Launcher {
       // A supervisor that is gone no longer stops what it started: do it here.
       eprosima::fastdds::dds::LivelinessChangedStatus live;
       requests_.raw()->get_liveliness_changed_status(live);
-      if (live.alive_count > 0) supervised = true;
-      if (supervised && live.alive_count == 0 && !children_.empty()) {
-        log(fmt("no live supervisor: stopping %zu processes", children_.size()));
+      if (live.alive_count > 0) {
+        supervised = true;
+        unsupervised_since.reset();
+      } else if (supervised && !unsupervised_since) {
+        unsupervised_since = Clock::now();
+        log(fmt("supervisor out of reach; its processes keep running for %g s", o_.orphan_grace_s));
+      }
+      if (unsupervised_since && Clock::now() - *unsupervised_since > std::chrono::duration<double>(o_.orphan_grace_s)) {
+        if (!children_.empty()) log(fmt("no supervisor for %g s: stopping %zu processes", o_.orphan_grace_s, children_.size()));
         stop_all();
         supervised = false;
+        unsupervised_since.reset();
       }
       if (Clock::now() >= next_announce) {
         publish_announce();

@@ -4,8 +4,9 @@
 /// atc/host_announce every second, starts this build's airspace_sim and
 /// aircraft_agent when a supervisor asks (atc/launch_request), reports what
 /// became of them (atc/launch_status), and stops them when asked, when their
-/// supervisor is gone (no live request writer) or when it is itself told to
-/// stop. It puts its own --qos and --domain into every command line it runs:
+/// supervisor has been gone (no live request writer) for the orphan grace
+/// (a partition shorter than that heals without losing them), or when it is
+/// itself told to stop. It puts its own --qos and --domain into every command line it runs:
 /// the profile names this host's interface, so it is the host's to choose.
 
 #include <atomic>
@@ -19,6 +20,7 @@ struct LauncherOptions {
   int domain = 0;
   std::string qos;        // this host's profile (resolved path)
   std::string log_dir;    // processes' output goes to files here
+  double orphan_grace_s = 60.0;  // stop a gone supervisor's processes after this
   std::string sim_binary;    // default: this build's
   std::string agent_binary;
 };

@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   app.add_option("--qos", qos, std::string("QoS profile of this host (default $") + atc::wire::kQosEnvVar +
                                    " or deploy/qos/clean.xml)");
   app.add_option("--log-dir", o.log_dir, "Directory of the started processes' output (default: $TMPDIR/atc-launcher-HOST)");
+  app.add_option("--orphan-grace", o.orphan_grace_s,
+                 "Seconds without a live supervisor before its processes are stopped (a shorter partition heals)")
+      ->check(CLI::Range(0.0, 86400.0));
   app.add_option("--sim-binary", o.sim_binary, "airspace_sim executable (default: this build's)");
   app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: this build's)");
   CLI11_PARSE(app, argc, argv);

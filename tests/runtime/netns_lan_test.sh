@@ -20,7 +20,7 @@ fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
 ok() { echo "ok   $*"; }
 finish() {
   if [ "$FAILURES" -ne 0 ]; then echo "$FAILURES failure(s)"; exit 1; fi
-  echo "all passed"
+  echo "all passed (${SECONDS} s)"
 }
 
 PY=$(python3 -c 'import sys; print(sys.executable)')  # not the pyenv shim: faster
@@ -268,6 +268,6 @@ for p in "$run_cmd" "$local_child" "$placed"; do [ -n "$p" ] && STARTED_PIDS+=("
 
 # ---- nothing left on the machine
 [ "$(links)" = "$links_before" ] && ok "machine's interfaces as before" || fail "interfaces differ: $(diff <(echo "$links_before") <(links))"
-ls /dev/shm | grep -q "$TAG" && fail "/dev/shm holds a $TAG entry" || ok "nothing of ours in /dev/shm"
-ls -d /tmp/atc-lan-"$TAG"* 2>/dev/null | grep -q . && fail "state dirs left in /tmp" || ok "no state dir in /tmp"
+compgen -G "/dev/shm/*$TAG*" >/dev/null && fail "/dev/shm holds a $TAG entry" || ok "nothing of ours in /dev/shm"
+compgen -G "/tmp/atc-lan-$TAG*" >/dev/null && fail "state dirs left in /tmp" || ok "no state dir in /tmp"
 finish
