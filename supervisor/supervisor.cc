@@ -49,6 +49,7 @@ struct AgentSlot {
   std::unique_ptr<ManagedProcess> process;
   std::uint32_t incarnation = 0;
   bool listed = false;  // on the roster (a remote agent once its launcher gave the pid)
+  bool end_seen = false;
 };
 
 class Supervisor {
@@ -187,6 +188,7 @@ class Supervisor {
     slot.process = start_process(msg::AIRCRAFT_AGENT, id, incarnation, run_id, args, log_path, o_.hosts > 0 ? "" : "local");
     slot.incarnation = incarnation;
     slot.listed = false;
+    slot.end_seen = false;
     list_if_started(id, run_id, slot);
     ++agents_started_;
   }
@@ -308,7 +310,8 @@ class Supervisor {
       // the agent saw its aircraft leave the clock's active list: its
       // lifecycle event may simply not have arrived here yet.
       for (auto& [id, slot] : agents) {
-        if (!slot.process->running() || !slot.process->poll()) continue;
+        if (slot.end_seen || !slot.process->poll()) continue;
+        slot.end_seen = true;  // a remote end may have been noted by pump() already
         const ExitStatus st = *slot.process->status();
         if (st.ok() || collector.has_ended(id) || !sim.running()) continue;
         const bool flying = collector.is_active(id);

@@ -52,6 +52,11 @@ endforeach()
 # only, skipped (exit 77) otherwise.
 add_test(NAME lan.netns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/netns_lan_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(lan.netns PROPERTIES TIMEOUT 300 LABELS runtime SKIP_RETURN_CODE 77)
+# Runs across that LAN with real launchers and faults: root only.
+foreach(_t three_hosts launcher_killed packet_loss partition)
+  add_test(NAME lan.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/lan_${_t}_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(lan.${_t} PROPERTIES TIMEOUT 600 LABELS runtime SKIP_RETURN_CODE 77)
+endforeach()
 
 # The experiment pipeline on a reduced grid: cells, ranges, kill and resume,
 # distributed = in-process.

@@ -16,6 +16,8 @@ cleanup() {
   rm -rf "$TMP"
 }
 trap cleanup EXIT
+trap "exit 143" TERM
+trap "exit 130" INT
 FAILURES=0
 fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
 ok() { echo "ok   $*"; }
