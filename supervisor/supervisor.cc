@@ -75,7 +75,14 @@ class Supervisor {
     lifecycle_ = node.reader<msg::AircraftLifecycle>();
     separation_ = node.reader<msg::SeparationEvent>();
     clock_ = node.reader<msg::SimClock>();
-    advisories_ = node.reader<msg::SpeedAdvisory>();  // watched for liveliness only
+    // Watched for liveliness only, never read: keep one sample per aircraft,
+    // not the profile's keep-all (which grew the supervisor by every advisory
+    // of every run, ~0.7 MB a simulation, seen in a soak).
+    advisories_ = node.reader<msg::SpeedAdvisory>([](wire::dds::DataReaderQos& q) {
+      q.history().kind = wire::dds::KEEP_LAST_HISTORY_QOS;
+      q.history().depth = 1;
+      q.resource_limits().max_samples_per_instance = 1;
+    });
     roster_ = node.writer<msg::AgentRoster>();
     if (o_.hosts > 0 || !o_.sim_host.empty()) {
       launchers_ = std::make_unique<LaunchClient>(node, std::chrono::milliseconds(static_cast<long>(o_.host_timeout_s * 1000)));

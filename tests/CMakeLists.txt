@@ -52,6 +52,10 @@ endforeach()
 # only, skipped (exit 77) otherwise.
 add_test(NAME lan.netns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/netns_lan_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(lan.netns PROPERTIES TIMEOUT 300 LABELS runtime SKIP_RETURN_CODE 77)
+# Two minutes of soak with faults (kill, freeze, packet loss in a private
+# network namespace): root only.
+add_test(NAME runtime.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/soak_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(runtime.soak PROPERTIES TIMEOUT 400 LABELS runtime SKIP_RETURN_CODE 77)
 # Runs across that LAN with real launchers and faults: root only.
 foreach(_t three_hosts launcher_killed packet_loss partition)
   add_test(NAME lan.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/lan_${_t}_test.sh ${PROJECT_BINARY_DIR})

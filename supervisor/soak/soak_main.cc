@@ -10,6 +10,7 @@
 //   atc_soak --duration 3600 --faults kill,stop,loss --netns --out results/soak   # loss needs --netns
 
 #include <sched.h>
+#include <sys/mount.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -160,7 +161,11 @@ class Faults final : public atc::RunHooks {
 /// A private network namespace with its own loopback, so packet loss and
 /// every packet stay inside it. Must run before any thread is started.
 bool enter_private_netns() {
-  if (::unshare(CLONE_NEWNET) != 0) return false;
+  if (::unshare(CLONE_NEWNET | CLONE_NEWNS) != 0) return false;
+  // A private /dev/shm too: the soak's /dev/shm count is then its own
+  // processes' alone, not the machine's, and goes when the soak ends.
+  if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) return false;
+  if (::mount("tmpfs", "/dev/shm", "tmpfs", MS_NOSUID | MS_NODEV, "mode=1777") != 0) return false;
   return std::system("ip link set lo up") == 0;
 }
 
@@ -184,7 +189,7 @@ int main(int argc, char** argv) {
   app.add_option("--fault-seed", fault_seed, "Seed of the fault schedule");
   app.add_option("--report-every", report_s, "Seconds between report lines")->check(CLI::PositiveNumber);
   app.add_option("--max-rss-slope", max_rss_slope, "Fail above this RSS growth of the supervisor (KB per minute)");
-  app.add_flag("--netns", netns, "Run inside a private network namespace (needed for loss faults)");
+  app.add_flag("--netns", netns, "Run inside a private network namespace with a private /dev/shm (needed for loss faults)");
   app.add_option("--seed", o.seed, "Seed of the first simulation");
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, "QoS profile file");
