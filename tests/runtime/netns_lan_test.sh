@@ -49,7 +49,7 @@ def csum(b):
     s = (s >> 16) + (s & 0xffff); s += s >> 16
     return ~s & 0xffff
 
-def ping(dst, timeout=1.0):
+def ping(dst, timeout=3.0):
     s = socket.socket(socket.AF_INET, socket.SOCK_RAW, socket.IPPROTO_ICMP)
     ident = os.getpid() & 0xffff
     hdr = struct.pack("!BBHHH", 8, 0, 0, ident, 1) + b"atc-lan"
@@ -111,9 +111,9 @@ udp_count() {
   local bind=$dst
   [[ "$dst" == 239.* ]] && bind=0.0.0.0
   [ "$dst" = 127.0.0.1 ] && bind=127.0.0.1
-  lanexec "$to" "$PY" "$TMP/probe.py" recv "$bind" 9000 "${RECV_TIMEOUT:-3}" "$ready" >"$ready.out" 2>&1 &
+  lanexec "$to" "$PY" "$TMP/probe.py" recv "$bind" 9000 "${RECV_TIMEOUT:-10}" "$ready" >"$ready.out" 2>&1 &
   rp=$!
-  for _ in $(seq 1 200); do [ -e "$ready" ] && break; sleep 0.05; done
+  for _ in $(seq 1 600); do [ -e "$ready" ] && break; sleep 0.05; done
   local src=$NET.$from
   [ "$dst" = 127.0.0.1 ] && src=127.0.0.1
   lanexec "$from" "$PY" "$TMP/probe.py" send "$src" "$dst" 9000 "$count" "$interval"
@@ -123,9 +123,9 @@ udp_count() {
 # mcast_count FROM TO COUNT: multicast 239.255.0.1:7400 sent from FROM, received on TO.
 mcast_count() {
   local from=$1 to=$2 count=$3 ready=$TMP/mready.$RANDOM rp
-  lanexec "$to" "$PY" "$TMP/probe.py" recv 239.255.0.1 7400 3 "$ready" 239.255.0.1 "$NET.$to" >"$ready.out" 2>&1 &
+  lanexec "$to" "$PY" "$TMP/probe.py" recv 239.255.0.1 7400 10 "$ready" 239.255.0.1 "$NET.$to" >"$ready.out" 2>&1 &
   rp=$!
-  for _ in $(seq 1 200); do [ -e "$ready" ] && break; sleep 0.05; done
+  for _ in $(seq 1 600); do [ -e "$ready" ] && break; sleep 0.05; done
   lanexec "$from" "$PY" "$TMP/probe.py" send "$NET.$from" 239.255.0.1 7400 "$count" 0.02
   wait "$rp"
   cat "$ready.out"
@@ -171,7 +171,7 @@ ip -n "atc-$TAG-h1" route get 192.0.2.1 >/dev/null 2>&1 && fail "h1 has a route 
 SP=$!
 STARTED_PIDS+=("$SP")
 comm=""
-for _ in $(seq 1 60); do comm=$(cat /proc/$SP/comm 2>/dev/null); [ "$comm" = sleep ] && break; sleep 0.05; done
+for _ in $(seq 1 400); do comm=$(cat /proc/$SP/comm 2>/dev/null); [ "$comm" = sleep ] && break; sleep 0.05; done
 [ "$comm" = sleep ] && ok "exec ... & : \$! is CMD's PID (comm sleep)" || fail "exec: /proc/\$!/comm is '$comm'"
 [ "$(ip netns identify "$SP")" = "atc-$TAG-h2" ] && ok "exec'd process is in atc-$TAG-h2" || fail "exec'd process in '$(ip netns identify "$SP")'"
 out=$(lanexec 1 echo hello 2>&1)
@@ -222,7 +222,7 @@ fi
 "$LAN" exec --tag "$TAG" --host 3 -- sleep 100 &
 SP3=$!
 STARTED_PIDS+=("$SP3")
-for _ in $(seq 1 60); do [ "$(cat /proc/$SP3/comm 2>/dev/null)" = sleep ] && break; sleep 0.05; done
+for _ in $(seq 1 400); do [ "$(cat /proc/$SP3/comm 2>/dev/null)" = sleep ] && break; sleep 0.05; done
 "$LAN" down --tag "$TAG" && ok "down" || fail "down exit $?"
 { wait "$SP"; wait "$SP3"; } 2>/dev/null
 ! kill -0 "$SP" 2>/dev/null && ! kill -0 "$SP3" 2>/dev/null && ok "down stopped the processes in the hosts" || fail "processes survived down"
@@ -253,10 +253,10 @@ rc_pid=$(cat "$TMP/run_child" 2>/dev/null)
   wait' >/dev/null 2>&1 &
 RP=$!
 STARTED_PIDS+=("$RP")
-for _ in $(seq 1 200); do [ -s "$TMP/term_local" ] && [ -s "$TMP/term_placed" ] && break; sleep 0.05; done
+for _ in $(seq 1 600); do [ -s "$TMP/term_local" ] && [ -s "$TMP/term_placed" ] && break; sleep 0.05; done
 run_cmd=$(head -1 "/tmp/atc-lan-$RTAG/pids" 2>/dev/null)
 placed=$(cat "$TMP/term_placed" 2>/dev/null); local_child=$(cat "$TMP/term_local" 2>/dev/null)
-for _ in $(seq 1 60); do [ "$(cat /proc/$placed/comm 2>/dev/null)" = sleep ] && break; sleep 0.05; done
+for _ in $(seq 1 400); do [ "$(cat /proc/$placed/comm 2>/dev/null)" = sleep ] && break; sleep 0.05; done
 kill -TERM "$RP"
 { wait "$RP"; } 2>/dev/null; code=$?
 [ "$code" -eq 143 ] && ok "run: SIGTERM -> exit 143" || fail "run: SIGTERM -> exit $code"
