@@ -18,13 +18,7 @@ cleanup() {
 trap cleanup EXIT
 trap "exit 143" TERM
 trap "exit 130" INT
-FAILURES=0
-fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
-ok() { echo "ok   $*"; }
-finish() {
-  if [ "$FAILURES" -ne 0 ]; then echo "$FAILURES failure(s)"; exit 1; fi
-  echo "all passed"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 # Result files without their "# " header lines (which name the tool).
 body() { grep -v '^#' "$1"; }
 # The project's processes still running on DDS domain $1 (every process of

@@ -15,13 +15,7 @@ skip() { echo "SKIP: $*"; exit 77; }
 for c in ip nft unshare python3; do command -v "$c" >/dev/null 2>&1 || skip "'$c' not installed"; done
 unshare -n true 2>/dev/null || skip "cannot create a network namespace here"
 
-FAILURES=0
-fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
-ok() { echo "ok   $*"; }
-finish() {
-  if [ "$FAILURES" -ne 0 ]; then echo "$FAILURES failure(s)"; exit 1; fi
-  echo "all passed (${SECONDS} s)"
-}
+source "$HERE/check.sh"
 
 PY=$(python3 -c 'import sys; print(sys.executable)')  # not the pyenv shim: faster
 RND=$(tr -dc 'a-z0-9' </dev/urandom | head -c 6)
