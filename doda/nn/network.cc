@@ -28,9 +28,9 @@ void leaky_relu_backward(const Matrix<S>& a, Matrix<S>& g) {
 /// out = W x + b (b broadcast over columns). Narrow float products with
 /// 16-aligned row counts take the no-packing kernel (small_matmul.h).
 template <typename S, typename W, typename B, typename X>
-void dense(const W& w, const B& b, const X& x, Matrix<S>& out) {
+void dense(const W& w, const B& b, const X& x, Matrix<S>& out, Kernel kernel = Kernel::kFast) {
   if constexpr (std::is_same_v<S, float>) {
-    if (w.rows() % 16 == 0 && x.cols() <= kSmallBatch) {
+    if (kernel == Kernel::kFast && w.rows() % 16 == 0 && x.cols() <= kSmallBatch) {
       const Matrix<S>& xm = x;  // contiguous column-major
       out.resize(w.rows(), xm.cols());
       small_matmul(w.data(), static_cast<int>(w.rows()), static_cast<int>(w.cols()), xm.data(),
@@ -58,9 +58,9 @@ void softmax_columns(const Matrix<S>& logits, Matrix<S>& probs) {
 template <typename S>
 void encode(const Parameters<S>& p, const StateBatch<S>& batch, ForwardCache<S>& c) {
   const Eigen::Index bsz = batch.own.cols();
-  dense(p[Tensor::kOwnW], p[Tensor::kOwnB], batch.own, c.own_pre);
+  dense(p[Tensor::kOwnW], p[Tensor::kOwnB], batch.own, c.own_pre, c.kernel);
   leaky_relu(c.own_pre, c.own_act);
-  dense(p[Tensor::kIntruderW], p[Tensor::kIntruderB], batch.intruders, c.int_pre);
+  dense(p[Tensor::kIntruderW], p[Tensor::kIntruderB], batch.intruders, c.int_pre, c.kernel);
   leaky_relu(c.int_pre, c.int_act);
   // score_i = (W_a h_i) . s = h_i . (W_a^T s): one matrix-vector product per state.
   c.query.noalias() = p[Tensor::kAttentionW].transpose() * c.own_act;
@@ -90,7 +90,7 @@ void encode(const Parameters<S>& p, const StateBatch<S>& batch, ForwardCache<S>&
 template <typename S>
 void trunk_and_heads(const Parameters<S>& p, const std::type_identity_t<Matrix<S>>* mask1,
                      const std::type_identity_t<Matrix<S>>* mask2, ForwardCache<S>& c) {
-  dense(p[Tensor::kTrunk1W], p[Tensor::kTrunk1B], c.z0, c.a1);
+  dense(p[Tensor::kTrunk1W], p[Tensor::kTrunk1B], c.z0, c.a1, c.kernel);
   leaky_relu(c.a1, c.h1);
   if (mask1) {
     c.mask1 = *mask1;
@@ -99,7 +99,7 @@ void trunk_and_heads(const Parameters<S>& p, const std::type_identity_t<Matrix<S
     c.mask1.resize(0, 0);
     c.d1 = c.h1;
   }
-  dense(p[Tensor::kTrunk2W], p[Tensor::kTrunk2B], c.d1, c.a2);
+  dense(p[Tensor::kTrunk2W], p[Tensor::kTrunk2B], c.d1, c.a2, c.kernel);
   leaky_relu(c.a2, c.h2);
   if (mask2) {
     c.mask2 = *mask2;
@@ -108,9 +108,9 @@ void trunk_and_heads(const Parameters<S>& p, const std::type_identity_t<Matrix<S
     c.mask2.resize(0, 0);
     c.d2 = c.h2;
   }
-  dense(p[Tensor::kPolicyW], p[Tensor::kPolicyB], c.d2, c.logits);
+  dense(p[Tensor::kPolicyW], p[Tensor::kPolicyB], c.d2, c.logits, c.kernel);
   softmax_columns(c.logits, c.probs);
-  dense(p[Tensor::kValueW], p[Tensor::kValueB], c.d2, c.value);
+  dense(p[Tensor::kValueW], p[Tensor::kValueB], c.d2, c.value, c.kernel);
 }
 
 template <typename S>

@@ -16,10 +16,17 @@
 
 namespace atc::nn {
 
+/// The products of a forward pass. kFast takes the no-packing kernel for
+/// narrow float products (small_matmul.h); kReference is Eigen's GEMM
+/// everywhere, the arithmetic the shipped model was trained with: training
+/// rollouts keep it, so retraining reproduces that model bit for bit.
+enum class Kernel { kFast, kReference };
+
 /// Intermediates of a forward pass, kept for the reverse pass. Storage is
 /// reused between calls of equal sizes.
 template <typename S>
 struct ForwardCache {
+  Kernel kernel = Kernel::kFast;    // how this cache's passes compute (set once)
   Matrix<S> own_pre, own_act;       // 128 x B
   Matrix<S> int_pre, int_act;       // 128 x N
   Matrix<S> query;                  // W_a^T s: 128 x B (score_i = h_i . query)

@@ -12,6 +12,12 @@
 namespace atc::train {
 namespace {
 
+nn::ForwardCache<float> reference_cache() {
+  nn::ForwardCache<float> c;
+  c.kernel = nn::Kernel::kReference;
+  return c;
+}
+
 /// The plain policy that also records what it did.
 class RecordingPolicy final : public Policy {
  public:
@@ -43,7 +49,7 @@ class RecordingPolicy final : public Policy {
   const nn::Parameters<float>& params_;
   std::vector<Transition>& out_;
   nn::StateBatch<float> batch_;
-  nn::ForwardCache<float> cache_;
+  nn::ForwardCache<float> cache_ = reference_cache();  // the shipped model's training arithmetic
 };
 
 }  // namespace
