@@ -2,7 +2,10 @@
 # LAN's launchers and namespaces, stopped by PID and removed on any exit.
 # Root only: a test exits 77 (skipped) otherwise.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-[ "$(id -u)" -eq 0 ] || { echo "skipped: network namespaces need root"; trap - EXIT; rm -rf "$TMP"; exit 77; }
+lan_skip() { echo "skipped: $*"; trap - EXIT; rm -rf "$TMP"; exit 77; }
+[ "$(id -u)" -eq 0 ] || lan_skip "network namespaces need root"
+unshare -n -m true 2>/dev/null || lan_skip "cannot create network and mount namespaces here"
+for c in ip nft python3; do command -v "$c" >/dev/null || lan_skip "'$c' not installed"; done
 LAN_BUILD=$BUILD
 source "$(dirname "${BASH_SOURCE[0]}")/../../deploy/lan/lan_lib.sh"
 lan_cleanup() { lan_stop; cleanup; }

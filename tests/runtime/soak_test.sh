@@ -5,7 +5,8 @@
 # supervisor's memory, files and threads do not grow (slopes, not levels);
 # no zombie, nothing left in /dev/shm.
 source "$(dirname "$0")/lib.sh"
-[ "$(id -u)" -eq 0 ] || { echo "skipped: the loss fault needs a network namespace (root)"; exit 77; }
+[ "$(id -u)" -eq 0 ] && unshare -n -m true 2>/dev/null && command -v nft >/dev/null \
+  || { echo "skipped: the loss fault needs a network namespace (root) and nftables"; exit 77; }
 SOAK=$BUILD/supervisor/atc_soak
 "$SOAK" --duration 120 --case B --aircraft 12 --policy baseline --faults kill,stop,loss --fault-every 15 --netns \
   --report-every 30 --domain 100 --out "$TMP/soak" >"$TMP/soak.out" 2>&1 &
