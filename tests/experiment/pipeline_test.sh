@@ -9,6 +9,8 @@ EXP=$BUILD/airspace_sim/atc_experiment
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/atc-exp-test.XXXXXX")
 PIDS=()
 trap 'for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null; done; sleep 0.3; rm -rf "$TMP"' EXIT
+trap "exit 143" TERM
+trap "exit 130" INT
 FAILURES=0
 fail() { echo "FAIL: $*"; FAILURES=$((FAILURES + 1)); }
 ok() { echo "ok   $*"; }
