@@ -4,22 +4,20 @@
 
 namespace atc {
 
-void HostDirectory::heard(const std::string& name, std::uint32_t pid, std::uint64_t incarnation,
+bool HostDirectory::heard(const std::string& name, std::uint32_t pid, std::uint64_t incarnation,
                           std::uint32_t capacity, std::uint32_t running, Clock::time_point now) {
   auto [it, fresh] = hosts_.try_emplace(name);
   HostInfo& h = it->second;
-  if (!fresh && h.lost) return;
+  if (!fresh && h.lost) return false;
   if (fresh) h.name = name;
-  if (!fresh && h.launcher_incarnation != incarnation) {
-    // Restarted within the timeout: whatever it ran is gone; the supervision
-    // loop learns that from the statuses (or their absence) of its processes.
-    h.placed = 0;
-  }
+  const bool restarted = !fresh && h.launcher_incarnation != incarnation;
+  if (restarted) h.placed = 0;  // the caller ends what ran there
   h.launcher_pid = pid;
   h.launcher_incarnation = incarnation;
   h.capacity = capacity;
   h.running_reported = running;
   h.last_heard = now;
+  return restarted;
 }
 
 std::vector<std::string> HostDirectory::expire(Clock::time_point now) {

@@ -38,7 +38,9 @@ class HostDirectory {
 
   /// An announcement. A new launcher incarnation of a lost host does not
   /// bring it back in this run (its processes were already re-placed).
-  void heard(const std::string& name, std::uint32_t pid, std::uint64_t incarnation, std::uint32_t capacity,
+  /// Returns true if a live host's launcher restarted (another incarnation):
+  /// whatever it ran is gone.
+  bool heard(const std::string& name, std::uint32_t pid, std::uint64_t incarnation, std::uint32_t capacity,
              std::uint32_t running, Clock::time_point now);
   /// Marks hosts silent for longer than the timeout lost; returns their names.
   std::vector<std::string> expire(Clock::time_point now);

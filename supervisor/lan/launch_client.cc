@@ -64,8 +64,12 @@ std::vector<std::string> LaunchClient::pump() {
       ++foreign_;
       continue;
     }
-    hosts_.heard(a.data.host().to_string(), a.data.launcher_pid(), a.data.launcher_incarnation(), a.data.capacity(),
-                 a.data.running(), now);
+    const std::string host = a.data.host().to_string();
+    if (hosts_.heard(host, a.data.launcher_pid(), a.data.launcher_incarnation(), a.data.capacity(), a.data.running(), now)) {
+      // Its children died with the old launcher, and the new one ignores
+      // requests for the old one: no status will ever come for them.
+      end_on_host(host, "the launcher of host " + host + " restarted");
+    }
   }
   std::vector<wire::Received<msg::LaunchStatus>> statuses;
   statuses_.take(statuses);
@@ -91,12 +95,14 @@ std::vector<std::string> LaunchClient::pump() {
     }
   }
   const std::vector<std::string> lost = hosts_.expire(now);
-  for (const std::string& host : lost) {
-    for (auto& [key, t] : tracked_) {
-      if (std::get<0>(key) == host && !t.status) t.status = ExitStatus{0, SIGKILL, 0, "host " + host + " lost (no announcement)"};
-    }
-  }
+  for (const std::string& host : lost) end_on_host(host, "host " + host + " lost (no announcement)");
   return lost;
+}
+
+void LaunchClient::end_on_host(const std::string& host, const std::string& why) {
+  for (auto& [key, t] : tracked_) {
+    if (std::get<0>(key) == host && !t.status) t.status = ExitStatus{0, SIGKILL, 0, why};
+  }
 }
 
 bool LaunchClient::wait_for_hosts(int n, std::chrono::milliseconds timeout, const std::atomic<bool>& stop) {

@@ -68,6 +68,8 @@ class LaunchClient final {
 
   void request(const Tracked& t, msg::LaunchAction action, int sig);
   void release(const Key& key);
+  /// Ends, with `why`, every process of `host` not yet ended.
+  void end_on_host(const std::string& host, const std::string& why);
 
   HostDirectory hosts_;
   wire::Writer<msg::LaunchRequest> requests_;

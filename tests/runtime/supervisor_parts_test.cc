@@ -6,6 +6,7 @@
 #include "airspace_sim/policy/baseline_policies.h"
 #include "idl/wire/mapping.h"
 #include "supervisor/child_process.h"
+#include "supervisor/lan/host_directory.h"
 #include "supervisor/launch_plan.h"
 #include "supervisor/result_collector.h"
 #include "../core/test_sectors.h"
@@ -104,6 +105,33 @@ TEST(ChildProcess, ReportsExitCodesAndSignalsAndStopsByPid) {
   EXPECT_FALSE(sleeper.running());
   EXPECT_EQ(sleeper.status()->signal, SIGTERM);
   EXPECT_THROW(ChildProcess({"/bin/true"}, "/nonexistent/dir/log"), std::runtime_error);
+}
+
+TEST(HostDirectory, PlacesByShareOfCapacityTiesByNameAndLosesSilentHosts) {
+  using namespace std::chrono_literals;
+  HostDirectory d(3000ms);
+  const auto t0 = HostDirectory::Clock::now();
+  EXPECT_FALSE(d.place().has_value());  // no host yet
+  EXPECT_FALSE(d.heard("h2", 10, 1, 4, 0, t0));
+  EXPECT_FALSE(d.heard("h1", 11, 1, 2, 0, t0));
+  EXPECT_EQ(d.place(), "h1");  // 0/2 and 0/4: tie, first name
+  d.placed("h1", +1);
+  EXPECT_EQ(d.place(), "h2");  // 1/2 > 0/4
+  d.placed("h2", +1);
+  d.placed("h2", +1);
+  EXPECT_EQ(d.place(), "h1");  // 1/2 = 2/4: tie, first name
+  d.placed("h1", +1);          // h1 full (2/2)
+  EXPECT_EQ(d.place(), "h2");
+  // A launcher restart within the timeout is reported and clears its count.
+  EXPECT_TRUE(d.heard("h1", 12, 2, 2, 0, t0 + 1s));
+  EXPECT_EQ(d.find("h1")->placed, 0);
+  // h2 falls silent: lost after the timeout, and a new start does not revive it.
+  EXPECT_EQ(d.expire(t0 + 3500ms), std::vector<std::string>{"h2"});
+  EXPECT_EQ(d.alive(), std::vector<std::string>{"h1"});
+  EXPECT_FALSE(d.heard("h2", 13, 2, 4, 0, t0 + 4s));
+  EXPECT_TRUE(d.find("h2")->lost);
+  d.placed("h1", +2);
+  EXPECT_FALSE(d.place().has_value());  // the only live host is full
 }
 
 }  // namespace
