@@ -34,7 +34,7 @@ class Agent {
         sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
         policy_bundle_(make_policy(o.policy)),
         policy_(policy_bundle_.factory()),
-        node_({o.domain, o.qos, "aircraft_agent_" + std::to_string(o.aircraft)}),
+        node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "aircraft_agent_" + std::to_string(o.aircraft)}),
         states_(node_.reader<msg::AircraftState>()),
         clock_(node_.reader<msg::SimClock>()),
         advisories_(node_.writer<msg::SpeedAdvisory>([&](wire::dds::DataWriterQos& q) {
@@ -95,6 +95,8 @@ class Agent {
         if (c.step() > decided_step_) {
           if (own_active && inbox_.complete(c.step(), ids)) {
             decide(c);
+          } else if (own_active) {
+            report_if_stuck(c.step(), ids);
           } else if (!own_active && active_seen_) {
             return finish("aircraft ended");
           }
@@ -114,6 +116,21 @@ class Agent {
 
  private:
   void log(const std::string& m) const { log_line(name_, m); }
+
+  /// Says once per step, after 10 s, which states a decision still waits for.
+  void report_if_stuck(std::int64_t step, std::span<const std::uint32_t> ids) {
+    const auto now = Clock::now();
+    if (step != waiting_step_) {
+      waiting_step_ = step;
+      waiting_since_ = now;
+      return;
+    }
+    if (reported_step_ == step || now - waiting_since_ < std::chrono::seconds(10)) return;
+    reported_step_ = step;
+    std::string list;
+    for (std::uint32_t id : inbox_.missing(step, ids)) list += " " + std::to_string(id);
+    log("step " + std::to_string(step) + ": still waiting after 10 s for the states of aircraft" + list);
+  }
 
   bool from_simulator(const eprosima::fastrtps::rtps::GUID_t& writer) const { return wire::written_by(writer, o_.sim_pid); }
 
@@ -197,6 +214,9 @@ class Agent {
   Observation obs_;
   std::optional<msg::SimClock> clock_seen_;
   std::int64_t decided_step_ = -1;
+  std::int64_t waiting_step_ = -1;
+  std::int64_t reported_step_ = -1;
+  Clock::time_point waiting_since_{};
   std::int64_t fed_step_ = -1;
   bool active_seen_ = false;
   long decisions_ = 0;

@@ -16,12 +16,16 @@ std::string StateInbox::offer(const msg::AircraftState& s) {
 }
 
 bool StateInbox::complete(std::int64_t step, std::span<const std::uint32_t> active) const {
+  return missing(step, active).empty();
+}
+
+std::vector<std::uint32_t> StateInbox::missing(std::int64_t step, std::span<const std::uint32_t> active) const {
   const auto it = steps_.find(step);
-  if (it == steps_.end()) return active.empty();
+  std::vector<std::uint32_t> out;
   for (std::uint32_t id : active) {
-    if (!it->second.contains(id)) return false;
+    if (it == steps_.end() || !it->second.contains(id)) out.push_back(id);
   }
-  return true;
+  return out;
 }
 
 std::vector<std::pair<std::int64_t, std::vector<TrackReport>>> StateInbox::take_steps(std::int64_t after,

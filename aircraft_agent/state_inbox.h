@@ -27,6 +27,8 @@ class StateInbox final {
 
   /// Whether states of `step` from every aircraft in `active` have arrived.
   bool complete(std::int64_t step, std::span<const std::uint32_t> active) const;
+  /// The aircraft of `active` whose state of `step` has not arrived.
+  std::vector<std::uint32_t> missing(std::int64_t step, std::span<const std::uint32_t> active) const;
 
   /// The reports of every step after `after` up to `upto` (ascending), each
   /// step's reports ascending by id; earlier steps are forgotten.

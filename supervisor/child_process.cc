@@ -46,6 +46,10 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
     ::dup2(log, STDERR_FILENO);
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
+    // Fast DDS opens its sockets without close-on-exec: without this every
+    // agent would hold the supervisor's UDP ports open (seen with ss), and a
+    // restarted supervisor could find its own ports taken.
+    ::close_range(3, ~0U, 0);
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);

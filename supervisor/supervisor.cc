@@ -71,7 +71,7 @@ class Supervisor {
   }
 
   int run() {
-    wire::Node node({o_.domain, o_.qos, "supervisor"});
+    wire::Node node({.domain_id = o_.domain, .qos_profile = o_.qos, .name = "supervisor", .participant_id = wire::kSupervisorParticipantId});
     lifecycle_ = node.reader<msg::AircraftLifecycle>();
     separation_ = node.reader<msg::SeparationEvent>();
     clock_ = node.reader<msg::SimClock>();

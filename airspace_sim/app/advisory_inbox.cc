@@ -52,7 +52,10 @@ std::string AdvisoryInbox::offer(const msg::SpeedAdvisory& a, std::uint16_t writ
     }
     if (std::string why = judge(a, writer_pid16); !why.empty()) return reject(why);
   }
-  if (accepted_.contains(a.aircraft_id())) return reject("second advisory for the same step");
+  if (const auto it = accepted_.find(a.aircraft_id()); it != accepted_.end()) {
+    if (it->second == a) return "";  // the same sample delivered again: nothing new
+    return reject("second advisory for the same step");
+  }
   accepted_.emplace(a.aircraft_id(), a);
   if (auto it = roster_.find(a.aircraft_id()); it != roster_.end()) it->second.answered = true;
   return "";
@@ -80,6 +83,17 @@ std::vector<AircraftId> AdvisoryInbox::without_agent() const {
     if (agent != roster_.end() && agent->second.pid == 0) out.push_back(id);
   }
   return out;
+}
+
+std::string AdvisoryInbox::why_awaited(AircraftId id) const {
+  const auto agent = roster_.find(id);
+  if (agent == roster_.end()) return "no roster entry for it yet";
+  std::string why = "its agent is pid " + std::to_string(agent->second.pid) + "." +
+                    std::to_string(agent->second.incarnation) + (agent->second.answered ? ", which answered before" : ", which never answered");
+  for (const auto& h : held_) {
+    if (h.first.aircraft_id() == id) why += "; an advisory from pid " + std::to_string(h.first.agent_pid()) + " awaits its roster entry";
+  }
+  return why;
 }
 
 bool AdvisoryInbox::complete() const { return awaited().empty(); }

@@ -44,6 +44,9 @@ class AdvisoryInbox final {
   std::vector<AircraftId> awaited() const;
   /// Active aircraft whose agent is gone (roster pid 0).
   std::vector<AircraftId> without_agent() const;
+  /// Why the advisory of `id` is still awaited, for the log: what the roster
+  /// says of its agent and whether an advisory is held for the roster.
+  std::string why_awaited(AircraftId id) const;
 
   /// The accepted advisory of `id` for this step.
   const msg::SpeedAdvisory* advisory(AircraftId id) const;

@@ -34,7 +34,7 @@ class SimProcess {
         stop_(stop),
         sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
         world_(sector_, o.seed),
-        node_({o.domain, o.qos, "airspace_sim"}),
+        node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "airspace_sim", .participant_id = wire::kSimParticipantId}),
         states_(node_.writer<msg::AircraftState>()),
         clock_(node_.writer<msg::SimClock>()),
         lifecycle_(node_.writer<msg::AircraftLifecycle>()),
@@ -143,7 +143,8 @@ class SimProcess {
     }
     for (AircraftId id : inbox_.awaited()) {
       log("step " + std::to_string(world_.step()) + ": no advisory from aircraft " + std::to_string(id) +
-          (o_.realtime ? " before the deadline" : " within the timeout") + "; it holds speed");
+          (o_.realtime ? " before the deadline" : " within the timeout") + " (" + inbox_.why_awaited(id) +
+          "); it holds speed");
     }
   }
 

@@ -9,18 +9,24 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <!-- One host: UDP on 127.0.0.1 only. The built-in transports are off (they
-         would add shared memory and every network card), discovery is unicast
-         to the loopback ports of the first 245 participants of the domain:
-         nothing leaves this host and no multicast is sent. With the port
-         gains below a domain owns 500 ports (7400 + 500 d ...), room for 245
-         participants without touching the next domain's ports; domain ids
-         are therefore limited to 0..115. -->
+         would add shared memory and every network card) and no multicast is
+         sent. Discovery is unicast to the loopback ports of participants 0
+         and 1 only: the supervisor and airspace_sim take those ids
+         (idl/wire/node.h), every other process the first free id from 2. An
+         agent thus announces itself to the two processes it talks to, they
+         answer, and agents never discover one another: discovery grows as N,
+         not N^2 (with 245 peers, 100 agents kept 2 cores busy announcing).
+         With the port gains below a domain owns 500 ports (7400 + 500 d ...),
+         room for 245 participants without touching the next domain's ports;
+         domain ids are therefore limited to 0..115. -->
     <transport_descriptors>
       <transport_descriptor>
         <transport_id>atc_loopback</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
-        <maxInitialPeersRange>245</maxInitialPeersRange>
+        <maxInitialPeersRange>2</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -40,6 +46,7 @@
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>
+          <mutation_tries>245</mutation_tries>
         </builtin>
         <port>
           <portBase>7400</portBase>

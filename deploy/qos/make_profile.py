@@ -42,6 +42,12 @@ PORTS = """        <port>
           <participantIDGain>2</participantIDGain>
         </port>"""
 
+# A process's first participant takes id 0; if that id's ports are taken it
+# tries the next id's ports, up to mutation_tries times (Fast DDS default
+# 100, which left the 101st participant of a run without a unicast port:
+# it never discovered anyone). 245 ids fit in a domain's 500 ports.
+MUTATIONS = """          <mutation_tries>245</mutation_tries>"""
+
 LEASE = """            <!-- A vanished participant is dropped after 4 s. -->
             <leaseDuration><sec>4</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>"""
@@ -52,14 +58,23 @@ def locator(ip, port=None):
     return f"<locator><udpv4><address>{ip}</address>{p}</udpv4></locator>"
 
 
-def participant(transport_id, whitelist_ip, peers_range, discovery, lists, comment):
+# Socket buffers of 4 MB (the kernel caps them at net.core.rmem_max /
+# wmem_max): a step's burst of states and acknowledgements to and from 200
+# agents overflowed the 208 KB default and every dropped datagram waited for
+# a heartbeat to be resent.
+BUFFERS = """        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>"""
+
+
+def participant(transport_id, whitelist_ip, peers_range, discovery, lists, comment, properties=""):
+    peers = f"\n        <maxInitialPeersRange>{peers_range}</maxInitialPeersRange>" if peers_range else ""
     return f"""    <!-- {comment} -->
     <transport_descriptors>
       <transport_descriptor>
         <transport_id>{transport_id}</transport_id>
         <type>UDPv4</type>
-        <interfaceWhiteList><address>{whitelist_ip}</address></interfaceWhiteList>
-        <maxInitialPeersRange>{peers_range}</maxInitialPeersRange>
+{BUFFERS}
+        <interfaceWhiteList><address>{whitelist_ip}</address></interfaceWhiteList>{peers}
       </transport_descriptor>
     </transport_descriptors>
 
@@ -72,9 +87,10 @@ def participant(transport_id, whitelist_ip, peers_range, discovery, lists, comme
 {discovery}{LEASE}
           </discovery_config>
 {lists}
+{MUTATIONS}
         </builtin>
 {PORTS}
-{"        <defaultUnicastLocatorList>" + chr(10) + "          " + locator(whitelist_ip) + chr(10) + "        </defaultUnicastLocatorList>"}
+{"        <defaultUnicastLocatorList>" + chr(10) + "          " + locator(whitelist_ip) + chr(10) + "        </defaultUnicastLocatorList>"}{properties}
       </rtps>
     </participant>"""
 
@@ -87,13 +103,17 @@ def loopback():
             {locator("127.0.0.1")}
           </metatrafficUnicastLocatorList>"""
     comment = """One host: UDP on 127.0.0.1 only. The built-in transports are off (they
-         would add shared memory and every network card), discovery is unicast
-         to the loopback ports of the first 245 participants of the domain:
-         nothing leaves this host and no multicast is sent. With the port
-         gains below a domain owns 500 ports (7400 + 500 d ...), room for 245
-         participants without touching the next domain's ports; domain ids
-         are therefore limited to 0..115."""
-    return participant("atc_loopback", "127.0.0.1", 245, "", lists, comment), "every packet stays on this host"
+         would add shared memory and every network card) and no multicast is
+         sent. Discovery is unicast to the loopback ports of participants 0
+         and 1 only: the supervisor and airspace_sim take those ids
+         (idl/wire/node.h), every other process the first free id from 2. An
+         agent thus announces itself to the two processes it talks to, they
+         answer, and agents never discover one another: discovery grows as N,
+         not N^2 (with 245 peers, 100 agents kept 2 cores busy announcing).
+         With the port gains below a domain owns 500 ports (7400 + 500 d ...),
+         room for 245 participants without touching the next domain's ports;
+         domain ids are therefore limited to 0..115."""
+    return participant("atc_loopback", "127.0.0.1", 2, "", lists, comment), "every packet stays on this host"
 
 
 def ip(text, what):

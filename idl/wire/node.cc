@@ -3,10 +3,42 @@
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 
 namespace atc::wire {
+namespace {
+
+bool udp_port_free(std::uint16_t port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return true;  // cannot tell; Fast DDS will say
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_ANY);  // busy if bound on any address
+  a.sin_port = htons(port);
+  const bool free = ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+  ::close(fd);
+  return free;
+}
+
+/// The unicast ports (metatraffic, user) of participant `id` must be free:
+/// if not, another run is using this domain on this host.
+void require_ports_free(const eprosima::fastrtps::rtps::PortParameters& p, int domain, int id) {
+  const auto base = p.portBase + p.domainIDGain * static_cast<std::uint32_t>(domain) + p.participantIDGain * static_cast<std::uint32_t>(id);
+  for (const std::uint32_t port : {base + p.offsetd1, base + p.offsetd3}) {
+    if (!udp_port_free(static_cast<std::uint16_t>(port))) {
+      throw WireError("domain " + std::to_string(domain) + " is in use on this host (UDP port " + std::to_string(port) +
+                      " of participant " + std::to_string(id) + " is taken): is another run using it? choose another --domain");
+    }
+  }
+}
+
+}  // namespace
 
 Node::Node(const NodeOptions& options) : options_(options) {
   if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
@@ -20,6 +52,17 @@ Node::Node(const NodeOptions& options) : options_(options) {
     throw WireError("QoS profile " + options.qos_profile + ": no participant profile 'atc_participant'");
   }
   qos.name(options.name);
+  auto& wire = qos.wire_protocol();
+  if (options.participant_id >= 0) {
+    // A fixed id or nothing: Fast DDS would otherwise move to the next free
+    // id's ports, where no peer looks for this process.
+    wire.participant_id = options.participant_id;
+    wire.builtin.mutation_tries = 1;
+    require_ports_free(wire.port, options.domain_id, options.participant_id);
+  } else {
+    wire.participant_id = kFirstOtherParticipantId;  // and up (the profile's mutation_tries)
+  }
+  if (options.adjust_participant) options.adjust_participant(qos);
   participant_ = factory->create_participant(options.domain_id, qos);
   if (participant_ == nullptr) {
     throw WireError("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +

@@ -6,7 +6,7 @@
 /// the whole communication contract. Entities are deleted in reverse order
 /// of creation when the node is destroyed.
 ///
-///   Node node({domain, qos_path, "airspace_sim"});
+///   Node node({.domain_id = domain, .qos_profile = qos_path, .name = "airspace_sim"});
 ///   auto states = node.writer<msg::AircraftState>();
 ///   auto advisories = node.reader<msg::SpeedAdvisory>();
 ///   Waiter waiter;  waiter.attach(advisories);  waiter.wait(timeout);
@@ -38,10 +38,22 @@ namespace dds = eprosima::fastdds::dds;
 /// domain 115 are the last below 65536.
 inline constexpr int kMaxDomainId = 115;
 
+/// Participant ids. The one-host profile announces only to the ports of ids
+/// 0 and 1 (deploy/qos): the two processes every other one talks to. Any
+/// other process takes the first id from kFirstOtherParticipantId whose
+/// ports are free, so agents never announce to one another.
+inline constexpr int kSupervisorParticipantId = 0;
+inline constexpr int kSimParticipantId = 1;
+inline constexpr int kFirstOtherParticipantId = 2;
+
 struct NodeOptions {
   int domain_id = 0;        // 0..kMaxDomainId
   std::string qos_profile;  // path of the XML profile file
   std::string name;         // participant name, seen in discovery and logs
+  int participant_id = -1;  // kSupervisorParticipantId, kSimParticipantId, or -1: the first free from 2
+  /// Optional change to the profile's participant QoS before creation (a
+  /// test's rogue participant announces itself to every port of the domain).
+  std::function<void(dds::DomainParticipantQos&)> adjust_participant = {};
 };
 
 /// A received sample with the writer that sent it.

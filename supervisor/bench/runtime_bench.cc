@@ -121,20 +121,23 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\nstep time with N aircraft processes in the air at once (steady:N:180 sector, plain policy, lockstep)\n");
-  std::printf("%-8s %10s %16s %16s %14s %12s\n", "N", "in air", "step p50 ms", "step p90 ms", "wall s", "agent RSS MB");
+  std::printf("%-8s %10s %16s %16s %14s %12s %12s\n", "N", "in air", "step p50 ms", "step p90 ms", "wall s", "agent RSS MB",
+              "holds forced");
   for (int n : scale) {
     const Distributed d = run_distributed("--case steady:" + std::to_string(n) +
                                               ":180 --policy baseline --seed 1 --launch-lead 5 --max-waiting-agents " +
                                               std::to_string(n),
                                           domain, tmp / ("steady_" + std::to_string(n)));
     const auto& at = d.sim_stats.value("step_wall_us_at_max_active", nlohmann::json::object());
-    std::printf("%-8d %10d %16.2f %16.2f %14.1f %12.1f%s\n", n, d.sim_stats.value("max_active", 0),
+    std::printf("%-8d %10d %16.2f %16.2f %14.1f %12.1f %12d%s\n", n, d.sim_stats.value("max_active", 0),
                 at.value("p50", 0.0) / 1e3, at.value("p90", 0.0) / 1e3, d.wall_s,
-                d.agent_stats.value("/agent_peak_rss_kb/median"_json_pointer, 0.0) / 1024.0, d.ok ? "" : "  (FAILED)");
+                d.agent_stats.value("/agent_peak_rss_kb/median"_json_pointer, 0.0) / 1024.0,
+                d.sim_stats.value("holds_forced", 0), d.ok ? "" : "  (FAILED)");
   }
   std::printf("(in-proc = run_simulation in this process, one thread, model loaded beforehand; distributed = the\n"
               " supervisor command's wall time, process starts and DDS discovery included. rtt = advisory round\n"
-              " trip seen by airspace_sim. RSS = peak resident set of each aircraft_agent process.)\n");
+              " trip seen by airspace_sim. RSS = peak resident set of each aircraft_agent process. holds forced =\n"
+              " advisories that missed the 60 s lockstep timeout: the aircraft held speed, the run went on.)\n");
   fs::remove_all(tmp);
   return 0;
 }

@@ -47,7 +47,7 @@ class Launcher {
   }
 
   int run() {
-    wire::Node node({o_.domain, o_.qos, "atc_launcher " + o_.host});
+    wire::Node node({.domain_id = o_.domain, .qos_profile = o_.qos, .name = "atc_launcher " + o_.host});
     announce_ = node.writer<msg::HostAnnounce>();
     status_ = node.writer<msg::LaunchStatus>();
     requests_ = node.reader<msg::LaunchRequest>();

@@ -68,7 +68,12 @@ TEST_F(AdvisoryInboxTest, RejectsAndCountsEveryKindOfBadAdvisory) {
   EXPECT_EQ(inbox.advisory(1), nullptr);
   EXPECT_EQ(inbox.advisory(2), nullptr);
   EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1001), "");  // the real one still counts
-  EXPECT_NE(inbox.offer(advisory(1, 5, 1001), 1001).find("second"), std::string::npos);
+  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1001), "");  // the same sample again: ignored, not counted
+  msg::SpeedAdvisory changed = advisory(1, 5, 1001);
+  changed.action(msg::SpeedAction::SLOW_DOWN);
+  EXPECT_NE(inbox.offer(changed, 1001).find("second"), std::string::npos);
+  EXPECT_EQ(inbox.rejected(), 8);
+  EXPECT_EQ(inbox.advisory(1)->action(), msg::SpeedAction::SPEED_UP);
 }
 
 TEST_F(AdvisoryInboxTest, ADeadAgentsAircraftIsNotWaitedForAndItsReplacementTakesOver) {
@@ -91,6 +96,7 @@ TEST(AdvisoryInbox, AnAdvisoryBeforeTheRosterEntryWaitsForIt) {
   inbox.begin_step(0, active);
   EXPECT_EQ(inbox.offer(advisory(3, 0, 3003), 3003), "");
   EXPECT_EQ(inbox.advisory(3), nullptr);
+  EXPECT_EQ(inbox.why_awaited(3), "no roster entry for it yet");
   inbox.set_agent(3, 3003, 0);
   EXPECT_NE(inbox.advisory(3), nullptr);
   EXPECT_TRUE(inbox.complete());
@@ -115,8 +121,11 @@ TEST(StateInbox, RejectsBadStatesAndReportsCompleteSteps) {
   EXPECT_NE(inbox.offer(wire::to_msg(truth[0], *sector, 8)), "");  // another run
   EXPECT_EQ(inbox.rejected(), 4);
   EXPECT_FALSE(inbox.complete(0, ids));
+  EXPECT_EQ(inbox.missing(0, ids), ids);
   for (const TrackReport& r : truth) EXPECT_EQ(inbox.offer(wire::to_msg(r, *sector, 7)), "");
   EXPECT_TRUE(inbox.complete(0, ids));
+  EXPECT_TRUE(inbox.missing(0, ids).empty());
+  EXPECT_EQ(inbox.missing(1, ids), ids);  // nothing of the next step yet
   const auto steps = inbox.take_steps(-1, 0);
   ASSERT_EQ(steps.size(), 1u);
   ASSERT_EQ(steps[0].second.size(), truth.size());

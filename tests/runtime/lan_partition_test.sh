@@ -32,7 +32,7 @@ bash "$LAN_SCRIPT" loss --tag "$LAN_TAG" --host 3 --percent 0 && ok "healed afte
 wait "$SUP"; code=$?
 [ "$code" -eq 0 ] && ok "supervisor finished" || { fail "supervisor exit $code"; tail -5 "$TMP/sup.out"; }
 SIMLOG=$TMP/lan/hosts/h2/$(ls "$TMP/lan/hosts/h2")/sim_0000.log
-grep -q "no advisory from aircraft $victim before the deadline; it holds speed" "$SIMLOG" \
+grep -qE "no advisory from aircraft $victim before the deadline \(.*\); it holds speed" "$SIMLOG" \
   && ok "aircraft $victim's missed deadlines logged" || fail "no deadline line for aircraft $victim"
 holds=$(body "$TMP/run/aircraft.csv" | awk -F, -v id="$victim" '$2 == id { print $8 }')
 [ -n "$holds" ] && [ "$holds" -ge 10 ] && ok "aircraft $victim held $holds steps" || fail "aircraft $victim holds: '$holds'"

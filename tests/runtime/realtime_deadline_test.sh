@@ -23,7 +23,7 @@ sleep 2
 kill -CONT "$victim"
 wait "$SUP"; code=$?
 [ "$code" -eq 0 ] && ok "supervisor finished" || { fail "supervisor exit $code"; tail -5 "$TMP/sup.out"; }
-grep -q "no advisory from aircraft 4 before the deadline; it holds speed" "$TMP/run/logs/sim_0000.log" \
+grep -qE "no advisory from aircraft 4 before the deadline \(.*\); it holds speed" "$TMP/run/logs/sim_0000.log" \
   && ok "missed deadlines logged" || fail "no deadline log line"
 holds=$(body "$TMP/run/aircraft.csv" | awk -F, '$2 == 4 { print $8 }')
 [ -n "$holds" ] && [ "$holds" -ge 5 ] && ok "aircraft 4 held $holds steps" || fail "aircraft 4 holds: '$holds'"

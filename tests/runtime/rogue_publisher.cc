@@ -15,6 +15,8 @@
 #include <optional>
 #include <thread>
 
+#include <fastrtps/utils/IPLocator.h>
+
 #include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
 
@@ -28,7 +30,22 @@ int main(int argc, char** argv) {
   app.add_option("--qos", qos, "QoS profile file");
   CLI11_PARSE(app, argc, argv);
   using namespace atc;
-  wire::Node node({domain, wire::resolve_qos_profile(qos), "rogue"});
+  // A hostile node does not keep to the profile's two peers: it announces
+  // itself to the discovery port of every participant id of the domain, so
+  // the agents discover it too and receive its states.
+  wire::NodeOptions options{.domain_id = domain, .qos_profile = wire::resolve_qos_profile(qos), .name = "rogue"};
+  options.adjust_participant = [domain](wire::dds::DomainParticipantQos& q) {
+    const auto& port = q.wire_protocol().port;
+    auto& peers = q.wire_protocol().builtin.initialPeersList;
+    peers.clear();
+    for (std::uint32_t id = 0; id < 245; ++id) {
+      eprosima::fastrtps::rtps::Locator_t l;
+      eprosima::fastrtps::rtps::IPLocator::setIPv4(l, 127, 0, 0, 1);
+      l.port = port.getUnicastPort(static_cast<std::uint32_t>(domain), id);  // metatraffic unicast
+      peers.push_back(l);
+    }
+  };
+  wire::Node node(options);
   auto clock = node.reader<msg::SimClock>();
   auto advisories = node.writer<msg::SpeedAdvisory>();
   auto states = node.writer<msg::AircraftState>();
