@@ -11,6 +11,7 @@
 //   runtime_bench [--rounds 2] [--scale 10,50,100,200] [--domain 80]
 
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +48,23 @@ struct Distributed {
   nlohmann::json sim_stats, agent_stats;
   bool ok = false;
 };
+
+// SIGINT/SIGTERM: the running supervisor gets the signal too (same process
+// group) and stops its run; the benchmark then removes its temp directory.
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+struct TempDir {
+  fs::path path;
+  ~TempDir() { fs::remove_all(path); }
+};
+
+void stop_if_asked(const TempDir& tmp) {
+  if (g_stop == 0) return;
+  std::fprintf(stderr, "runtime_bench: stopped; removed %s\n", tmp.path.c_str());
+  fs::remove_all(tmp.path);
+  std::exit(130);
+}
 
 Distributed run_distributed(const std::string& args, int domain, const fs::path& out) {
   fs::remove_all(out);
@@ -95,7 +113,11 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const fs::path tmp = fs::temp_directory_path() / ("atc_runtime_bench_" + std::to_string(::getpid()));
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured, also in a file
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const TempDir tmp_dir{fs::temp_directory_path() / ("atc_runtime_bench_" + std::to_string(::getpid()))};
+  const fs::path& tmp = tmp_dir.path;
   fs::create_directories(tmp);
 
   std::printf("ATC-DODA runtime: one 30-aircraft simulation of case B, in process vs distributed lockstep "
@@ -109,6 +131,7 @@ int main(int argc, char** argv) {
       const std::uint64_t seed = 1000 + static_cast<std::uint64_t>(r);
       inproc.push_back(in_process_s(policy, seed));
       last = run_distributed("--case B --policy " + policy + " --seed " + std::to_string(seed), domain, tmp / policy);
+      stop_if_asked(tmp_dir);
       if (!last.ok) std::fprintf(stderr, "distributed run failed, see %s.log\n", (tmp / policy).c_str());
       dist.push_back(last.wall_s);
     }
@@ -128,6 +151,7 @@ int main(int argc, char** argv) {
                                               ":180 --policy baseline --seed 1 --launch-lead 5 --max-waiting-agents " +
                                               std::to_string(n),
                                           domain, tmp / ("steady_" + std::to_string(n)));
+    stop_if_asked(tmp_dir);
     const auto& at = d.sim_stats.value("step_wall_us_at_max_active", nlohmann::json::object());
     std::printf("%-8d %10d %16.2f %16.2f %14.1f %12.1f %12d%s\n", n, d.sim_stats.value("max_active", 0),
                 at.value("p50", 0.0) / 1e3, at.value("p90", 0.0) / 1e3, d.wall_s,
@@ -138,6 +162,5 @@ int main(int argc, char** argv) {
               " supervisor command's wall time, process starts and DDS discovery included. rtt = advisory round\n"
               " trip seen by airspace_sim. RSS = peak resident set of each aircraft_agent process. holds forced =\n"
               " advisories that missed the 60 s lockstep timeout: the aircraft held speed, the run went on.)\n");
-  fs::remove_all(tmp);
-  return 0;
+  return 0;  // ~TempDir removes the directory
 }
