@@ -8,8 +8,13 @@ source "$(dirname "$0")/lib.sh"
 [ "$(id -u)" -eq 0 ] && unshare -n -m true 2>/dev/null && command -v nft >/dev/null \
   || { echo "skipped: the loss fault needs a network namespace (root) and nftables"; exit 77; }
 SOAK=$BUILD/supervisor/atc_soak
+# Two minutes are mostly the allocator's warm-up: the supervisor grew
+# 14 -> 20 MB in one CI run (312 KB/min over 4 samples), in another less, so
+# this short soak samples every 10 s and fails only on gross growth (the
+# advisory-history leak found earlier grew ~16 MB/min). The 300 KB/min line
+# is held by the hour-long soak (results/soak: +34 KB/min).
 "$SOAK" --duration 120 --case B --aircraft 12 --policy baseline --faults kill,stop,loss --fault-every 15 --netns \
-  --report-every 30 --domain 100 --out "$TMP/soak" >"$TMP/soak.out" 2>&1 &
+  --report-every 10 --max-rss-slope 2000 --domain 100 --out "$TMP/soak" >"$TMP/soak.out" 2>&1 &
 S=$!
 STARTED_PIDS+=("$S")
 wait "$S"; code=$?
