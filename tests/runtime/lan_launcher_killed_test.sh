@@ -10,7 +10,7 @@ lan_supervisor --sim-host h2 --host-timeout 3 --case B --policy baseline --aircr
 SUP=$!
 STARTED_PIDS+=("$SUP")
 for _ in $(seq 1 600); do [ "$(lan_keys_on 3 | wc -l)" -ge 2 ] && break; sleep 0.1; done
-sleep 3  # its aircraft fly
+sleep 0.5  # its aircraft fly (with O(N) discovery the run is fast: after 3 s they had all landed once)
 victims=$(lan_keys_on 3 | tr '\n' ' ')
 [ -n "$victims" ] && ok "h3 runs agents $victims" || { fail "no agent on h3"; finish; }
 kill -KILL "${LAUNCHER_PID[3]}" && ok "killed launcher h3 (pid ${LAUNCHER_PID[3]})"

@@ -235,6 +235,8 @@ for _ in $(seq 1 400); do [ "$(cat /proc/$SP3/comm 2>/dev/null)" = sleep ] && br
   [ "$ATC_LAN_HOSTS" = 2 ] && [ "$ATC_LAN_SUBNET" = 10.201.0 ] && ip netns list | grep -q "^atc-$ATC_LAN_TAG-h2"' ; code=$?
 [ "$code" -eq 0 ] && ok "run: controller ran with ATC_LAN_* set" || fail "run: exit $code"
 rc_pid=$(cat "$TMP/run_child" 2>/dev/null)
+# SIGTERM'd by run's cleanup; under load it may take a moment to die.
+for _ in $(seq 1 100); do [ -n "$rc_pid" ] && ! [ -e "/proc/$rc_pid/ns/net" ] && break; sleep 0.05; done
 [ -n "$rc_pid" ] && ! [ -e "/proc/$rc_pid/ns/net" ] && ok "run: the process it placed is gone" || fail "run: placed process $rc_pid survived"
 [ -z "$(our_namespaces)" ] && [ ! -e "/tmp/atc-lan-$RTAG" ] && ok "successful run left nothing" || fail "run left $(our_namespaces)"
 # SIGTERM to run while its command runs: the command, what it started on the
