@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -169,7 +170,10 @@ TEST(DodaConfig, BadParametersAreNamed) {
 class ModelFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    path_ = (std::filesystem::path(::testing::TempDir()) / "m.model").string();
+    // One file per test process: ctest -j2 runs this fixture's tests at once
+    // (a shared /tmp/m.model made one read the other's half-written file).
+    path_ = (std::filesystem::path(::testing::TempDir()) /
+             ("atc_model_test_" + std::to_string(::getpid()) + ".model")).string();
     nn::Model m;
     m.parameters = nn::glorot_init(5);
     m.info.training_case = "case_a";
