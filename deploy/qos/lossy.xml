@@ -15,7 +15,8 @@
          (idl/wire/node.h), every other process the first free id from 2. An
          agent thus announces itself to the two processes it talks to, they
          answer, and agents never discover one another: discovery grows as N,
-         not N^2 (with 245 peers, 100 agents kept 2 cores busy announcing).
+         not N^2 (with 245 peers a 100-agent run was still short of step 82
+         after 2 minutes at load average 110; with two, 30 s).
          With the port gains below a domain owns 500 ports (7400 + 500 d ...),
          room for 245 participants without touching the next domain's ports;
          domain ids are therefore limited to 0..115. -->
@@ -46,7 +47,7 @@
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>
-          <mutation_tries>245</mutation_tries>
+          <mutation_tries>243</mutation_tries>
         </builtin>
         <port>
           <portBase>7400</portBase>

@@ -42,11 +42,12 @@ PORTS = """        <port>
           <participantIDGain>2</participantIDGain>
         </port>"""
 
-# A process's first participant takes id 0; if that id's ports are taken it
-# tries the next id's ports, up to mutation_tries times (Fast DDS default
-# 100, which left the 101st participant of a run without a unicast port:
-# it never discovered anyone). 245 ids fit in a domain's 500 ports.
-MUTATIONS = """          <mutation_tries>245</mutation_tries>"""
+# A process without a fixed id starts at id 2 (idl/wire/node.h); if that
+# id's ports are taken it tries the next id's, up to mutation_tries times
+# (Fast DDS default 100, which left the 101st participant of a run without a
+# unicast port: it never discovered anyone). A domain's 500 ports hold ids
+# 0..244 (wire::kParticipantsPerDomain), so ids 2..244: 243 tries.
+MUTATIONS = """          <mutation_tries>243</mutation_tries>"""
 
 LEASE = """            <!-- A vanished participant is dropped after 4 s. -->
             <leaseDuration><sec>4</sec></leaseDuration>
@@ -59,9 +60,9 @@ def locator(ip, port=None):
 
 
 # Socket buffers of 4 MB (the kernel caps them at net.core.rmem_max /
-# wmem_max): a step's burst of states and acknowledgements to and from 200
-# agents overflowed the 208 KB default and every dropped datagram waited for
-# a heartbeat to be resent.
+# wmem_max): a step's burst of states and acknowledgements to and from 50
+# agents overflowed the 208 KB default (5-9 thousand drops a run) and every
+# dropped datagram waited for a heartbeat to be resent.
 BUFFERS = """        <sendBufferSize>4194304</sendBufferSize>
         <receiveBufferSize>4194304</receiveBufferSize>"""
 
@@ -109,7 +110,8 @@ def loopback():
          (idl/wire/node.h), every other process the first free id from 2. An
          agent thus announces itself to the two processes it talks to, they
          answer, and agents never discover one another: discovery grows as N,
-         not N^2 (with 245 peers, 100 agents kept 2 cores busy announcing).
+         not N^2 (with 245 peers a 100-agent run was still short of step 82
+         after 2 minutes at load average 110; with two, 30 s).
          With the port gains below a domain owns 500 ports (7400 + 500 d ...),
          room for 245 participants without touching the next domain's ports;
          domain ids are therefore limited to 0..115."""

@@ -29,8 +29,8 @@ bool udp_port_free(std::uint16_t port) {
 /// The unicast ports (metatraffic, user) of participant `id` must be free:
 /// if not, another run is using this domain on this host.
 void require_ports_free(const eprosima::fastrtps::rtps::PortParameters& p, int domain, int id) {
-  const auto base = p.portBase + p.domainIDGain * static_cast<std::uint32_t>(domain) + p.participantIDGain * static_cast<std::uint32_t>(id);
-  for (const std::uint32_t port : {base + p.offsetd1, base + p.offsetd3}) {
+  const std::uint32_t metatraffic = p.getUnicastPort(static_cast<std::uint32_t>(domain), static_cast<std::uint32_t>(id));
+  for (const std::uint32_t port : {metatraffic, metatraffic - p.offsetd1 + p.offsetd3}) {  // then user traffic
     if (!udp_port_free(static_cast<std::uint16_t>(port))) {
       throw WireError("domain " + std::to_string(domain) + " is in use on this host (UDP port " + std::to_string(port) +
                       " of participant " + std::to_string(id) + " is taken): is another run using it? choose another --domain");

@@ -37,6 +37,8 @@ namespace dds = eprosima::fastdds::dds;
 /// With the profiles' port gains (500 ports a domain) the RTPS ports of
 /// domain 115 are the last below 65536.
 inline constexpr int kMaxDomainId = 115;
+/// Participant ids 0..244 have their ports inside their domain's 500.
+inline constexpr int kParticipantsPerDomain = 245;
 
 /// Participant ids. The one-host profile announces only to the ports of ids
 /// 0 and 1 (deploy/qos): the two processes every other one talks to. Any

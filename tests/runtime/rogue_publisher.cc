@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     const auto& port = q.wire_protocol().port;
     auto& peers = q.wire_protocol().builtin.initialPeersList;
     peers.clear();
-    for (std::uint32_t id = 0; id < 245; ++id) {
+    for (std::uint32_t id = 0; id < wire::kParticipantsPerDomain; ++id) {
       eprosima::fastrtps::rtps::Locator_t l;
       eprosima::fastrtps::rtps::IPLocator::setIPv4(l, 127, 0, 0, 1);
       l.port = port.getUnicastPort(static_cast<std::uint32_t>(domain), id);  // metatraffic unicast
