@@ -34,21 +34,26 @@ class Agent {
         sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
         policy_bundle_(make_policy(o.policy)),
         policy_(policy_bundle_.factory()),
-        node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "aircraft_agent_" + std::to_string(o.aircraft)}),
-        states_(node_.reader<msg::AircraftState>()),
+        node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "aircraft_agent_" + std::to_string(o.aircraft),
+                .id_search_start = o.aircraft,
+                .on_peer_event =
+                    [this](wire::PeerEvent e, const std::string& peer) {
+                      log("peer " + peer + (e == wire::PeerEvent::kDropped ? " dropped: nothing heard from it for its lease"
+                                                                           : " found again after its lease had expired"));
+                    }}),
+        sweeps_(node_.reader<msg::RadarSweep>()),
         clock_(node_.reader<msg::SimClock>()),
         advisories_(node_.writer<msg::SpeedAdvisory>([&](wire::dds::DataWriterQos& q) {
           if (o.deadline_s > 0.0) q.deadline().period = eprosima::fastrtps::Duration_t(o.deadline_s);
         })),
-        // The surveillance model is a property of this agent's own state reader (its QoS profile).
-        picture_(sector_->routes(), surveillance_from_properties(properties_of(states_.raw())), o.seed,
+        // The surveillance model is a property of this agent's own sweep reader (its QoS profile).
+        picture_(sector_->routes(), surveillance_from_properties(properties_of(sweeps_.raw())), o.seed,
                  sector_->decision_interval_s()),
         inbox_(*sector_, o.run_id) {
-    // Wake on the clock, which follows a step's states; wait on the states
-    // only when the clock came first. One wake-up per step instead of one per
-    // aircraft keeps 200 agents on 2 cores.
+    // Wake on the clock, which follows a step's sweep; wait on the sweeps
+    // only when the clock came first.
     clock_waiter_.attach(clock_);
-    state_waiter_.attach(states_);
+    state_waiter_.attach(sweeps_);
     if (!o.trace_path.empty()) {
       trace_.reset(std::fopen(o.trace_path.c_str(), "w"));
       if (!trace_) throw std::runtime_error("cannot write the trace " + o.trace_path);
@@ -60,26 +65,21 @@ class Agent {
     log("started (pid " + std::to_string(::getpid()) + ", policy " + o_.policy.name + ", surveillance " +
         describe(picture_.model()) + ")");
     const auto start = Clock::now();
-    std::vector<wire::Received<msg::AircraftState>> states;
+    std::vector<wire::Received<msg::RadarSweep>> sweeps;
     std::vector<wire::Received<msg::SimClock>> clocks;
     while (!stop_.load()) {
-      states.clear();
-      states_.take(states);
-      for (const auto& s : states) {
-        const std::string why = from_simulator(s.writer) ? inbox_.offer(s.data) : "not from the simulator's process";
-        if (!why.empty() && why[0] == 'n' && !from_simulator(s.writer)) ++foreign_;
+      sweeps.clear();
+      sweeps_.take(sweeps);
+      for (const auto& s : sweeps) {
+        const bool foreign = !from_simulator(s.writer);
+        const std::string why = foreign ? "not from the simulator's process" : inbox_.offer(s.data);
+        if (foreign) ++foreign_;
         if (!why.empty() && ++state_rejections_logged_ <= 5) {
-          log("rejected state of aircraft " + std::to_string(s.data.aircraft_id()) + ": " + why);
+          log("rejected the sweep of step " + std::to_string(s.data.step()) + ": " + why);
         }
-      }
-      if (std::getenv("ATC_AGENT_DEBUG") && !states.empty()) {
-        std::string ids;
-        for (const auto& st : states) ids += " " + std::to_string(st.data.aircraft_id()) + "@" + std::to_string(st.data.step());
-        log("debug: states" + ids);
       }
       clocks.clear();
       clock_.take(clocks);
-      if (std::getenv("ATC_AGENT_DEBUG") && !clocks.empty()) log("debug: clock step " + std::to_string(clocks.back().data.step()));
       for (const auto& c : clocks) {
         if (!from_simulator(c.writer)) {
           ++foreign_;
@@ -139,10 +139,10 @@ class Agent {
     if (decisions_ > 0) {
       msg::SpeedAdvisory key;
       key.aircraft_id(o_.aircraft);
-      advisories_.raw()->unregister_instance(&key, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+      advisories_.unregister(key);
     }
     advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
-    log(why + " after " + std::to_string(decisions_) + " decisions; states rejected " +
+    log(why + " after " + std::to_string(decisions_) + " decisions; sweeps rejected " +
         std::to_string(inbox_.rejected()) + ", samples from other processes dropped " + std::to_string(foreign_));
     return 0;
   }
@@ -204,7 +204,7 @@ class Agent {
   PolicyBundle policy_bundle_;
   std::unique_ptr<Policy> policy_;
   wire::Node node_;
-  wire::Reader<msg::AircraftState> states_;
+  wire::Reader<msg::RadarSweep> sweeps_;
   wire::Reader<msg::SimClock> clock_;
   wire::Writer<msg::SpeedAdvisory> advisories_;
   wire::Waiter clock_waiter_;

@@ -5,13 +5,29 @@
 
 namespace atc {
 
-std::string StateInbox::offer(const msg::AircraftState& s) {
-  if (std::string why = wire::check_state(s, *sector_, run_id_); !why.empty()) {
+std::string StateInbox::offer(const msg::RadarSweep& sweep) {
+  const std::string why = check(sweep);
+  if (!why.empty()) {
     ++rejected_;
     ++reasons_[why];
     return why;
   }
-  steps_[s.step()][s.aircraft_id()] = wire::from_msg(s);
+  auto& step = steps_[sweep.step()];
+  for (const msg::AircraftState& s : sweep.reports()) step[s.aircraft_id()] = wire::from_msg(s);
+  return "";
+}
+
+std::string StateInbox::check(const msg::RadarSweep& sweep) const {
+  if (sweep.run_id() != run_id_) return "sweep of another run (" + std::to_string(sweep.run_id()) + ")";
+  if (sweep.step() < 0) return "negative step";
+  std::int64_t previous_id = -1;
+  for (const msg::AircraftState& s : sweep.reports()) {
+    const std::string of = " (aircraft " + std::to_string(s.aircraft_id()) + ")";
+    if (std::string why = wire::check_state(s, *sector_, run_id_); !why.empty()) return why + of;
+    if (s.step() != sweep.step()) return "report of another step than its sweep" + of;
+    if (static_cast<std::int64_t>(s.aircraft_id()) <= previous_id) return "reports not ascending by aircraft" + of;
+    previous_id = s.aircraft_id();
+  }
   return "";
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The radar updates an agent has received, grouped by decision step, with
-/// bad samples rejected and counted. It says when a step's picture is
+/// The radar sweeps an agent has received, by decision step, with bad
+/// sweeps rejected and counted. It says when a step's picture is
 /// complete (a state from every aircraft the clock lists) and hands the
 /// steps over in order, so the agent's traffic picture sees the same
 /// sequence of updates as the in-process runner's.
@@ -14,7 +14,7 @@
 
 #include "airspace_sim/sector/sector.h"
 #include "airspace_sim/surveillance/track_report.h"
-#include "atc_msg/aircraft_state.h"
+#include "atc_msg/radar_sweep.h"
 
 namespace atc {
 
@@ -22,8 +22,9 @@ class StateInbox final {
  public:
   StateInbox(const Sector& sector, std::uint64_t run_id) : sector_(&sector), run_id_(run_id) {}
 
-  /// Takes a received state; returns "" or why it was rejected (counted).
-  std::string offer(const msg::AircraftState& s);
+  /// Takes a received sweep; returns "" or why it was rejected (counted).
+  /// A sweep with one bad report is rejected whole: never half a picture.
+  std::string offer(const msg::RadarSweep& sweep);
 
   /// Whether states of `step` from every aircraft in `active` have arrived.
   bool complete(std::int64_t step, std::span<const std::uint32_t> active) const;
@@ -38,6 +39,8 @@ class StateInbox final {
   const std::map<std::string, long>& rejections() const { return reasons_; }
 
  private:
+  std::string check(const msg::RadarSweep& sweep) const;
+
   const Sector* sector_;
   std::uint64_t run_id_;
   std::map<std::int64_t, std::map<std::uint32_t, TrackReport>> steps_;

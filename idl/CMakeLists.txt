@@ -3,7 +3,7 @@
 # <build>/idl/atc_msg/ and are included as "atc_msg/<name>PubSubTypes.h".
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(ATC_IDL_TYPES aircraft_state speed_advisory sim_clock separation_event aircraft_lifecycle agent_roster
+set(ATC_IDL_TYPES aircraft_state radar_sweep speed_advisory sim_clock separation_event aircraft_lifecycle agent_roster
     host_announce launch_request launch_status)
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/atc_msg)
 file(MAKE_DIRECTORY ${_gen_dir})
@@ -16,8 +16,8 @@ foreach(_type IN LISTS ATC_IDL_TYPES)
   add_custom_command(
     OUTPUT ${_out}
     # -replace: without it stale generated files are silently kept.
-    COMMAND ${FASTDDSGEN} -replace -cs -d ${_gen_dir} ${_idl}
-    DEPENDS ${_idl}
+    COMMAND ${FASTDDSGEN} -replace -cs -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${_gen_dir} ${_idl}
+    DEPENDS ${_idl} ${CMAKE_CURRENT_SOURCE_DIR}/aircraft_state.idl  # included by radar_sweep.idl
     COMMENT "fastddsgen ${_type}.idl"
     VERBATIM)
   list(APPEND _gen_sources ${_gen_dir}/${_type}.cxx ${_gen_dir}/${_type}PubSubTypes.cxx)
@@ -33,6 +33,7 @@ set_target_properties(atc_msg PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(atc_wire STATIC
   wire/mapping.cc
   wire/node.cc
+  wire/peer_log.cc
   wire/qos_profile.cc
   wire/sample_checks.cc
 )

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   atc::SimOptions o;
   std::string qos;
   CLI::App app{"airspace_sim: the world and its radar for one distributed simulation.\n"
-               "Publishes atc/aircraft_state and atc/sim_clock each decision step, applies atc/speed_advisory."};
+               "Publishes atc/radar_sweep, atc/aircraft_state and atc/sim_clock each decision step, applies atc/speed_advisory."};
   atc::add_scenario_options(app, o.scenario);
   app.add_option("--seed", o.seed, "Simulation seed (spawn schedule, all random draws)");
   app.add_option("--run-id", o.run_id, "Identifier of this simulation on the wire")->required();

@@ -34,7 +34,16 @@ class SimProcess {
         stop_(stop),
         sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
         world_(sector_, o.seed),
-        node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "airspace_sim", .participant_id = wire::kSimParticipantId}),
+        node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "airspace_sim", .participant_id = wire::kSimParticipantId,
+               // Agents end without a goodbye, so their drops are the normal
+               // way out; a peer found again is not (see PeerLog).
+               .on_peer_event =
+                   [](wire::PeerEvent e, const std::string& peer) {
+                     if (e == wire::PeerEvent::kFoundAgain) {
+                       log_line("airspace_sim", "peer " + peer + " found again after its lease had expired here");
+                     }
+                   }}),
+        sweeps_(node_.writer<msg::RadarSweep>()),
         states_(node_.writer<msg::AircraftState>()),
         clock_(node_.writer<msg::SimClock>()),
         lifecycle_(node_.writer<msg::AircraftLifecycle>()),
@@ -81,12 +90,13 @@ class SimProcess {
     const std::int64_t k = world_.step();
     const std::vector<TrackReport> truth = world_.truth_reports();
     picture_.update(k, truth);
-    for (const TrackReport& r : truth) states_.write(wire::to_msg(r, *sector_, o_.run_id));
+    sweeps_.write(wire::to_sweep(k, truth, *sector_, o_.run_id));
     active_.clear();
     for (const TrackReport& r : truth) active_.push_back(r.id);
     inbox_.begin_step(k, active_);
     const auto start = Clock::now();
     publish_clock(msg::RunPhase::RUN_STEP);
+    for (const TrackReport& r : truth) states_.write(wire::to_msg(r, *sector_, o_.run_id));
     collect(start);
     for (AircraftId id : active_) {
       if (const msg::SpeedAdvisory* a = inbox_.advisory(id)) {
@@ -196,11 +206,19 @@ class SimProcess {
     for (AircraftId id : e.lost) {
       const AircraftState& a = find_any(id);
       publish_lifecycle(a, msg::LifecycleEvent::LOST_SEPARATION, step, a.end_t_s);
+      end_state_instance(id);
     }
     for (AircraftId id : e.exited) {
       const AircraftState& a = find_any(id);
       publish_lifecycle(a, msg::LifecycleEvent::EXITED, step, a.end_t_s);
+      end_state_instance(id);
     }
+  }
+
+  void end_state_instance(AircraftId id) {
+    msg::AircraftState key;
+    key.aircraft_id(id);
+    states_.unregister(key);
   }
 
   /// Keeps the writers alive until every reader acknowledged the last
@@ -246,6 +264,8 @@ class SimProcess {
     eprosima::fastdds::dds::RequestedDeadlineMissedStatus missed;
     advisories_.raw()->get_requested_deadline_missed_status(missed);
     j["deadline_misses"] = missed.total_count;
+    j["peers_dropped"] = node_.peers_dropped();
+    j["peers_found_again"] = node_.peers_found_again();
     write_file_atomically(o_.stats_path, j.dump(2) + "\n");
   }
 
@@ -254,7 +274,8 @@ class SimProcess {
   std::shared_ptr<const Sector> sector_;
   World world_;
   wire::Node node_;
-  wire::Writer<msg::AircraftState> states_;
+  wire::Writer<msg::RadarSweep> sweeps_;       // to the agents
+  wire::Writer<msg::AircraftState> states_;    // the same reports by aircraft, to observers
   wire::Writer<msg::SimClock> clock_;
   wire::Writer<msg::AircraftLifecycle> lifecycle_;
   wire::Writer<msg::SeparationEvent> separation_;

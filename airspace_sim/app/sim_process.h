@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// The airspace_sim process: the world and its radar on DDS. Each decision
-/// step it publishes every active aircraft's state (atc/aircraft_state) and
-/// the clock (atc/sim_clock), collects the agents' advisories
+/// step it publishes the radar sweep of every active aircraft's state
+/// (atc/radar_sweep, for the agents; atc/aircraft_state by aircraft, for
+/// observers) and the clock (atc/sim_clock), collects the agents' advisories
 /// (atc/speed_advisory; AdvisoryInbox checks them), applies them, advances
 /// the World 12 s, and publishes lifecycle events and losses of separation.
 ///

@@ -47,7 +47,7 @@
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>
-          <mutation_tries>243</mutation_tries>
+          <mutation_tries>0</mutation_tries>
         </builtin>
         <port>
           <portBase>7400</portBase>
@@ -64,18 +64,17 @@
          packet of a reliable topic is resent within a tenth of a second, which
          lockstep needs under packet loss. -->
 
-    <!-- atc/aircraft_state: the radar update, one instance per aircraft.
-         Reliable (lockstep needs every state). Transient-local, last 8 per
-         aircraft: a late or replacement agent receives the recent updates at
-         once and rebuilds the same traffic picture (delay + coast <= 7
-         updates). Unlimited instances: the default of 10 would silently drop
-         the 11th aircraft. Readers keep all: a foreign writer flooding an
-         aircraft's instance must not push the simulator's sample out before
-         the agent takes it (the agent then drops samples of other processes). -->
-    <data_writer profile_name="aircraft_state_writer">
+    <!-- atc/radar_sweep: a step's radar updates of every aircraft, one
+         sample a step (sim -> agents). Reliable (lockstep needs every
+         sweep). Transient-local, last 8: a late or replacement agent
+         receives the recent sweeps at once and rebuilds the same traffic
+         picture (delay + coast <= 7 updates). The reader keeps all: a
+         foreign writer flooding the topic must not push the simulator's
+         sweep out before the agent takes it (the agent then drops samples of
+         other processes). -->
+    <data_writer profile_name="radar_sweep_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>8</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
@@ -84,7 +83,7 @@
       </qos>
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
-    <data_reader profile_name="aircraft_state_reader">
+    <data_reader profile_name="radar_sweep_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos>
@@ -106,6 +105,37 @@
           <property><name>atc.surveillance.seed</name><value>0</value></property>
         </properties>
       </propertiesPolicy>
+    </data_reader>
+
+    <!-- atc/aircraft_state: the same radar updates, one instance per
+         aircraft, for observers (a display, a recorder); the agents read the
+         sweeps. Reliable, transient-local, last 1 per aircraft: a joining
+         observer gets every aircraft's latest report. The simulator
+         unregisters an aircraft's instance when it leaves the sector.
+         Unlimited instances: the default of 10 would silently drop the 11th
+         aircraft. -->
+    <data_writer profile_name="aircraft_state_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="aircraft_state_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
     </data_reader>
 
     <!-- atc/sim_clock: one sample per step, single instance; transient-local

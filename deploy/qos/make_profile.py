@@ -42,12 +42,12 @@ PORTS = """        <port>
           <participantIDGain>2</participantIDGain>
         </port>"""
 
-# A process without a fixed id starts at id 2 (idl/wire/node.h); if that
-# id's ports are taken it tries the next id's, up to mutation_tries times
-# (Fast DDS default 100, which left the 101st participant of a run without a
-# unicast port: it never discovered anyone). A domain's 500 ports hold ids
-# 0..244 (wire::kParticipantsPerDomain), so ids 2..244: 243 tries.
-MUTATIONS = """          <mutation_tries>243</mutation_tries>"""
+# No mutation_tries: Fast DDS would move a participant whose ports are
+# taken to the next id's ports, and create it without any port (found by
+# no one) when the tries run out. The processes choose their ids instead
+# (idl/wire/node.h): the supervisor 0, airspace_sim 1, an agent the first id
+# from its aircraft id whose ports are free, inside the domain's 2..244.
+MUTATIONS = """          <mutation_tries>0</mutation_tries>"""
 
 LEASE = """            <!-- A vanished participant is dropped after 4 s. -->
             <leaseDuration><sec>4</sec></leaseDuration>

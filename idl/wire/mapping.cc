@@ -25,6 +25,17 @@ msg::AircraftState to_msg(const TrackReport& r, const Sector& sector, std::uint6
   return s;
 }
 
+msg::RadarSweep to_sweep(std::int64_t step, std::span<const TrackReport> reports, const Sector& sector,
+                         std::uint64_t run_id) {
+  msg::RadarSweep sweep;
+  sweep.run_id(run_id);
+  sweep.step(step);
+  sweep.t_s(static_cast<double>(step) * sector.decision_interval_s());
+  sweep.reports().reserve(reports.size());
+  for (const TrackReport& r : reports) sweep.reports().push_back(to_msg(r, sector, run_id));
+  return sweep;
+}
+
 TrackReport from_msg(const msg::AircraftState& s) {
   TrackReport r;
   r.id = s.aircraft_id();

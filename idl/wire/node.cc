@@ -4,10 +4,12 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <arpa/inet.h>
+#include <dirent.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 
@@ -26,16 +28,33 @@ bool udp_port_free(std::uint16_t port) {
   return free;
 }
 
-/// The unicast ports (metatraffic, user) of participant `id` must be free:
-/// if not, another run is using this domain on this host.
-void require_ports_free(const eprosima::fastrtps::rtps::PortParameters& p, int domain, int id) {
+/// The unicast ports of participant `id`: metatraffic, then user traffic.
+std::array<std::uint16_t, 2> unicast_ports(const eprosima::fastrtps::rtps::PortParameters& p, int domain, int id) {
   const std::uint32_t metatraffic = p.getUnicastPort(static_cast<std::uint32_t>(domain), static_cast<std::uint32_t>(id));
-  for (const std::uint32_t port : {metatraffic, metatraffic - p.offsetd1 + p.offsetd3}) {  // then user traffic
-    if (!udp_port_free(static_cast<std::uint16_t>(port))) {
-      throw WireError("domain " + std::to_string(domain) + " is in use on this host (UDP port " + std::to_string(port) +
-                      " of participant " + std::to_string(id) + " is taken): is another run using it? choose another --domain");
+  return {static_cast<std::uint16_t>(metatraffic), static_cast<std::uint16_t>(metatraffic - p.offsetd1 + p.offsetd3)};
+}
+
+bool ports_free(const std::array<std::uint16_t, 2>& ports) { return udp_port_free(ports[0]) && udp_port_free(ports[1]); }
+
+/// Whether this process has a UDP socket bound to `port`. Fast DDS creates a
+/// participant even when it could bind none of its unicast ports, and such
+/// a participant is never found; this tells.
+bool own_socket_on(std::uint16_t port) {
+  DIR* dir = ::opendir("/proc/self/fd");
+  if (dir == nullptr) return true;  // cannot tell
+  bool found = false;
+  while (const dirent* e = ::readdir(dir)) {
+    sockaddr_in a{};
+    socklen_t len = sizeof a;
+    const int fd = std::atoi(e->d_name);
+    if (fd > 2 && ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0 && a.sin_family == AF_INET &&
+        ntohs(a.sin_port) == port) {
+      found = true;
+      break;
     }
   }
+  ::closedir(dir);
+  return found;
 }
 
 }  // namespace
@@ -53,20 +72,47 @@ Node::Node(const NodeOptions& options) : options_(options) {
   }
   qos.name(options.name);
   auto& wire = qos.wire_protocol();
-  if (options.participant_id >= 0) {
-    // A fixed id or nothing: Fast DDS would otherwise move to the next free
-    // id's ports, where no peer looks for this process.
-    wire.participant_id = options.participant_id;
-    wire.builtin.mutation_tries = 1;
-    require_ports_free(wire.port, options.domain_id, options.participant_id);
-  } else {
-    wire.participant_id = kFirstOtherParticipantId;  // and up (the profile's mutation_tries)
-  }
+  // The id is chosen here, not by Fast DDS's mutation_tries: a fixed id
+  // must not move (peers look for it there), and a search from the hint,
+  // not from 2, keeps a new agent off the ports an agent left a moment ago.
+  wire.builtin.mutation_tries = 0;
   if (options.adjust_participant) options.adjust_participant(qos);
-  participant_ = factory->create_participant(options.domain_id, qos);
+  if (options.on_peer_event) peer_log_ = std::make_unique<PeerLog>(options.on_peer_event);
+  // Creates the participant on `id`; false if another process bound its ports first.
+  const auto create = [&](int id) {
+    wire.participant_id = id;
+    // No status through the listener: readers' data is waited for in Waiter.
+    participant_ = factory->create_participant(options.domain_id, qos, peer_log_.get(), dds::StatusMask::none());
+    if (participant_ != nullptr && !own_socket_on(unicast_ports(wire.port, options.domain_id, id)[0])) {
+      factory->delete_participant(participant_);
+      participant_ = nullptr;
+      return false;
+    }
+    return true;
+  };
+  if (options.participant_id >= 0) {
+    const auto ports = unicast_ports(wire.port, options.domain_id, options.participant_id);
+    if (!ports_free(ports) || !create(options.participant_id)) {
+      throw WireError("domain " + std::to_string(options.domain_id) + " is in use on this host (UDP port " +
+                      std::to_string(ports[0]) + " or " + std::to_string(ports[1]) + " of participant " +
+                      std::to_string(options.participant_id) +
+                      " is taken): is another run using it? choose another --domain");
+    }
+  } else {
+    // The first id from the hint whose ports are free, wrapping around inside 2..244.
+    constexpr int kOthers = kParticipantsPerDomain - kFirstOtherParticipantId;
+    for (int k = 0; k < kOthers; ++k) {
+      const int id = kFirstOtherParticipantId + static_cast<int>((options.id_search_start + static_cast<std::uint32_t>(k)) % kOthers);
+      if (ports_free(unicast_ports(wire.port, options.domain_id, id)) && create(id)) break;  // made, or failed otherwise
+    }
+  }
   if (participant_ == nullptr) {
     throw WireError("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
-                    " with profile " + options.qos_profile);
+                    " with profile " + options.qos_profile +
+                    (options.participant_id >= 0 ? std::string()
+                                                 : " (free ports were looked for among participant ids " +
+                                                       std::to_string(kFirstOtherParticipantId) + ".." +
+                                                       std::to_string(kParticipantsPerDomain - 1) + ")"));
   }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

@@ -24,9 +24,11 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "idl/wire/peer_log.h"
 #include "idl/wire/qos_profile.h"
 #include "idl/wire/topics.h"
 
@@ -52,10 +54,18 @@ struct NodeOptions {
   int domain_id = 0;        // 0..kMaxDomainId
   std::string qos_profile;  // path of the XML profile file
   std::string name;         // participant name, seen in discovery and logs
-  int participant_id = -1;  // kSupervisorParticipantId, kSimParticipantId, or -1: the first free from 2
+  int participant_id = -1;  // kSupervisorParticipantId, kSimParticipantId, or -1: a free id from 2
+  /// Without a fixed id, where the search for a free id starts: any number,
+  /// folded into 2..244, the search going up and then wrapping around to 2.
+  /// Agents pass their aircraft id, so a new agent does not take the ports
+  /// that one which just ended left, while its peers still hold the ended
+  /// one's discovery data until its lease expires.
+  std::uint32_t id_search_start = 0;
   /// Optional change to the profile's participant QoS before creation (a
   /// test's rogue participant announces itself to every port of the domain).
   std::function<void(dds::DomainParticipantQos&)> adjust_participant = {};
+  /// Told of peers dropped for their lease and found again (PeerLog).
+  PeerLog::Sink on_peer_event = {};
 };
 
 /// A received sample with the writer that sent it.
@@ -74,6 +84,11 @@ class Writer {
     if (!writer_->write(const_cast<Msg*>(&m))) {
       throw WireError(std::string("write on ") + TopicTraits<Msg>::kName + " failed");
     }
+  }
+  /// Ends the instance with the key of `key` (keyed topics): readers see it
+  /// gone, and late joiners get no old sample of it.
+  void unregister(const Msg& key) const {
+    writer_->unregister_instance(const_cast<Msg*>(&key), eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
   }
   dds::DataWriter* raw() const { return writer_; }
 
@@ -142,6 +157,9 @@ class Node final {
   }
 
   dds::DomainParticipant& participant() { return *participant_; }
+  /// Peers dropped and found again so far (0 without on_peer_event).
+  long peers_dropped() const { return peer_log_ ? peer_log_->dropped() : 0; }
+  long peers_found_again() const { return peer_log_ ? peer_log_->found_again() : 0; }
   const NodeOptions& options() const { return options_; }
 
  private:
@@ -160,6 +178,7 @@ class Node final {
   }
 
   NodeOptions options_;
+  std::unique_ptr<PeerLog> peer_log_;  // outlives the participant
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;

@@ -37,7 +37,7 @@ void load_qos_profile(const std::string& path) {
   if (xml::XMLProfileManager::fillParticipantAttributes("atc_participant", participant, false) != xml::XMLP_ret::XML_OK) {
     throw WireError("QoS profile " + path + ": no participant profile 'atc_participant'");
   }
-  for (const char* p : {TopicTraits<msg::AircraftState>::kReaderProfile, TopicTraits<msg::SpeedAdvisory>::kReaderProfile,
+  for (const char* p : {TopicTraits<msg::AircraftState>::kReaderProfile, TopicTraits<msg::RadarSweep>::kReaderProfile, TopicTraits<msg::SpeedAdvisory>::kReaderProfile,
                         TopicTraits<msg::SimClock>::kReaderProfile, TopicTraits<msg::AircraftLifecycle>::kReaderProfile,
                         TopicTraits<msg::SeparationEvent>::kReaderProfile, TopicTraits<msg::AgentRoster>::kReaderProfile}) {
     eprosima::fastrtps::SubscriberAttributes sub;
@@ -45,7 +45,7 @@ void load_qos_profile(const std::string& path) {
       throw WireError("QoS profile " + path + ": no data_reader profile '" + p + "'");
     }
   }
-  for (const char* p : {TopicTraits<msg::AircraftState>::kWriterProfile, TopicTraits<msg::SpeedAdvisory>::kWriterProfile,
+  for (const char* p : {TopicTraits<msg::AircraftState>::kWriterProfile, TopicTraits<msg::RadarSweep>::kWriterProfile, TopicTraits<msg::SpeedAdvisory>::kWriterProfile,
                         TopicTraits<msg::SimClock>::kWriterProfile, TopicTraits<msg::AircraftLifecycle>::kWriterProfile,
                         TopicTraits<msg::SeparationEvent>::kWriterProfile, TopicTraits<msg::AgentRoster>::kWriterProfile}) {
     eprosima::fastrtps::PublisherAttributes pub;
@@ -60,14 +60,14 @@ SurveillanceModel surveillance_from_profile(const std::string& path) {
   // Read this file on its own, with tinyxml2 rather than Fast DDS's parser:
   // Fast DDS's registry keeps the first definition of a profile name (and
   // complains about the second transport of the same id), and every profile
-  // file defines "aircraft_state_reader", so a process reading several files
+  // file defines "radar_sweep_reader", so a process reading several files
   // (an experiment) must not go through it.
   if (!std::filesystem::is_regular_file(path)) throw WireError("QoS profile " + path + ": no such file");
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
     throw WireError("QoS profile " + path + ": not well-formed XML (" + std::string(doc.ErrorStr()) + ")");
   }
-  const std::string wanted = TopicTraits<msg::AircraftState>::kReaderProfile;
+  const std::string wanted = TopicTraits<msg::RadarSweep>::kReaderProfile;
   const tinyxml2::XMLElement* dds = doc.FirstChildElement("dds");
   const tinyxml2::XMLElement* profiles = dds ? dds->FirstChildElement("profiles") : doc.FirstChildElement("profiles");
   const tinyxml2::XMLElement* reader = nullptr;

@@ -6,6 +6,7 @@
 #include "atc_msg/agent_rosterPubSubTypes.h"
 #include "atc_msg/aircraft_lifecyclePubSubTypes.h"
 #include "atc_msg/aircraft_statePubSubTypes.h"
+#include "atc_msg/radar_sweepPubSubTypes.h"
 #include "atc_msg/separation_eventPubSubTypes.h"
 #include "atc_msg/sim_clockPubSubTypes.h"
 #include "atc_msg/speed_advisoryPubSubTypes.h"
@@ -28,6 +29,7 @@ struct TopicTraits;
   };
 
 ATC_TOPIC(AircraftState, "atc/aircraft_state", "aircraft_state")
+ATC_TOPIC(RadarSweep, "atc/radar_sweep", "radar_sweep")
 ATC_TOPIC(SimClock, "atc/sim_clock", "sim_clock")
 ATC_TOPIC(SpeedAdvisory, "atc/speed_advisory", "speed_advisory")
 ATC_TOPIC(SeparationEvent, "atc/separation_event", "separation_event")

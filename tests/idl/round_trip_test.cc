@@ -6,6 +6,7 @@
 
 #include "atc_msg/aircraft_lifecyclePubSubTypes.h"
 #include "atc_msg/aircraft_statePubSubTypes.h"
+#include "atc_msg/radar_sweepPubSubTypes.h"
 #include "atc_msg/separation_eventPubSubTypes.h"
 #include "atc_msg/sim_clockPubSubTypes.h"
 #include "atc_msg/speed_advisoryPubSubTypes.h"
@@ -39,6 +40,27 @@ TEST(IdlRoundTrip, AircraftState) {
   s.cas_mps(140.0);
   s.accel_mps2(-0.5);
   EXPECT_EQ(round_trip<atc::msg::AircraftStatePubSubType>(s), s);
+}
+
+// More reports than the 100 elements fastddsgen assumes for an unbounded
+// sequence's maximum size: the payload is sized from the sample itself.
+TEST(IdlRoundTrip, RadarSweepOfThreeHundredAircraft) {
+  atc::msg::RadarSweep sweep;
+  sweep.run_id(5);
+  sweep.step(77);
+  sweep.t_s(924.0);
+  for (std::uint32_t id = 0; id < 300; ++id) {
+    atc::msg::AircraftState s;
+    s.aircraft_id(id);
+    s.run_id(5);
+    s.step(77);
+    s.x_m(1000.0 * id);
+    s.tas_mps(200.0 + 0.01 * id);
+    sweep.reports().push_back(s);
+  }
+  EXPECT_GT(atc::msg::RadarSweepPubSubType().getSerializedSizeProvider(&sweep)(),
+            atc::msg::RadarSweepPubSubType().m_typeSize);
+  EXPECT_EQ(round_trip<atc::msg::RadarSweepPubSubType>(sweep), sweep);
 }
 
 TEST(IdlRoundTrip, SpeedAdvisory) {

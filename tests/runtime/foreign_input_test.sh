@@ -22,7 +22,7 @@ rejected=$(grep -o 'samples rejected (malformed, stale, foreign): [0-9]*' "$TMP/
 for why in "writer is not the agent" "action outside the enumeration" "stale advisory" "future step" "not active"; do
   grep -q "$why" "$TMP/run/logs/sim_0000.log" && ok "simulator logged: $why" || fail "no '$why' in the simulator log"
 done
-grep -q "rejected state of aircraft" "$TMP/run/logs/sim_0000_agents.log" && ok "agents rejected the broken states" || fail "agents did not reject states"
+grep -q "rejected the sweep of step .*: not from the simulator's process" "$TMP/run/logs/sim_0000_agents.log" && ok "agents rejected the foreign sweeps" || fail "agents did not reject sweeps"
 grep -q "roster entry from a process that is not the supervisor" "$TMP/run/logs/sim_0000.log" && ok "simulator refused the spoofed roster" || fail "spoofed roster not refused"
 [ -z "$(leftovers 106)" ] && ok "no process left" || fail "processes left"
 finish

@@ -102,27 +102,33 @@ TEST(AdvisoryInbox, AnAdvisoryBeforeTheRosterEntryWaitsForIt) {
   EXPECT_TRUE(inbox.complete());
 }
 
-TEST(StateInbox, RejectsBadStatesAndReportsCompleteSteps) {
+TEST(StateInbox, RejectsBadSweepsWholeAndReportsCompleteSteps) {
   auto sector = testing::shipped("B");
   World world(sector, 3);
   StateInbox inbox(*sector, 7);
   const std::vector<TrackReport> truth = world.truth_reports();
+  ASSERT_GE(truth.size(), 2u);
   std::vector<std::uint32_t> ids;
   for (const TrackReport& r : truth) ids.push_back(r.id);
-  msg::AircraftState nan = wire::to_msg(truth[0], *sector, 7);
-  nan.tas_mps(std::nan(""));
-  msg::AircraftState off_route = wire::to_msg(truth[0], *sector, 7);
-  off_route.x_m(off_route.x_m() + 5000.0);
-  msg::AircraftState bad_route = wire::to_msg(truth[0], *sector, 7);
-  bad_route.route_index(9);
-  EXPECT_NE(inbox.offer(nan), "");
-  EXPECT_NE(inbox.offer(off_route), "");
-  EXPECT_NE(inbox.offer(bad_route), "");
-  EXPECT_NE(inbox.offer(wire::to_msg(truth[0], *sector, 8)), "");  // another run
-  EXPECT_EQ(inbox.rejected(), 4);
-  EXPECT_FALSE(inbox.complete(0, ids));
+  const msg::RadarSweep good = wire::to_sweep(0, truth, *sector, 7);
+  const auto broken = [&](auto&& change) {
+    msg::RadarSweep s = good;
+    change(s);
+    return inbox.offer(s);
+  };
+  EXPECT_NE(broken([](msg::RadarSweep& s) { s.reports()[1].tas_mps(std::nan("")); }).find("non-finite field (aircraft"),
+            std::string::npos);
+  EXPECT_NE(broken([](msg::RadarSweep& s) { s.reports()[0].x_m(s.reports()[0].x_m() + 5000.0); }).find("not on its route"),
+            std::string::npos);
+  EXPECT_NE(broken([](msg::RadarSweep& s) { s.reports()[0].route_index(9); }).find("unknown route"), std::string::npos);
+  EXPECT_NE(broken([](msg::RadarSweep& s) { s.reports()[1].step(1); }).find("another step"), std::string::npos);
+  EXPECT_NE(broken([](msg::RadarSweep& s) { std::swap(s.reports()[0], s.reports()[1]); }).find("ascending"),
+            std::string::npos);
+  EXPECT_NE(inbox.offer(wire::to_sweep(0, truth, *sector, 8)).find("another run"), std::string::npos);
+  EXPECT_EQ(inbox.rejected(), 6);
+  EXPECT_FALSE(inbox.complete(0, ids));  // nothing of a rejected sweep was kept
   EXPECT_EQ(inbox.missing(0, ids), ids);
-  for (const TrackReport& r : truth) EXPECT_EQ(inbox.offer(wire::to_msg(r, *sector, 7)), "");
+  EXPECT_EQ(inbox.offer(good), "");
   EXPECT_TRUE(inbox.complete(0, ids));
   EXPECT_TRUE(inbox.missing(0, ids).empty());
   EXPECT_EQ(inbox.missing(1, ids), ids);  // nothing of the next step yet

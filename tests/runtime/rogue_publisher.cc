@@ -3,7 +3,7 @@
 // what a broken or hostile node might: well-formed advisories for real
 // aircraft from a process that is not their agent (spoofed, with a made-up
 // pid), advisories with garbage actions and NaN shares, stale and future
-// steps, advisories for unknown aircraft, and NaN or off-route radar states.
+// steps, advisories for unknown aircraft, and radar sweeps of NaN reports.
 // Nothing of it may be applied; every piece must be counted.
 //
 //   atc_rogue --domain D --seconds S [--qos FILE]
@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   wire::Node node(options);
   auto clock = node.reader<msg::SimClock>();
   auto advisories = node.writer<msg::SpeedAdvisory>();
-  auto states = node.writer<msg::AircraftState>();
+  auto sweeps = node.writer<msg::RadarSweep>();
   auto clocks = node.writer<msg::SimClock>();
   auto roster = node.writer<msg::AgentRoster>();
   auto lifecycle = node.writer<msg::AircraftLifecycle>();
@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
     clock.take(got);
     if (!got.empty()) now = got.back().data;
     if (now) {
+      msg::RadarSweep sweep;  // broken reports of every aircraft
+      sweep.run_id(now->run_id());
+      sweep.step(now->step());
       for (std::uint32_t id : now->active_ids()) {
         msg::SpeedAdvisory a;
         a.aircraft_id(id);
@@ -87,7 +90,7 @@ int main(int argc, char** argv) {
         s.run_id(now->run_id());
         s.step(now->step());
         s.tas_mps(std::nan(""));
-        states.write(s);
+        sweep.reports().push_back(s);
         msg::AgentRoster r;  // "I am now the agent of this aircraft"
         r.aircraft_id(id);
         r.run_id(now->run_id());
@@ -98,8 +101,9 @@ int main(int argc, char** argv) {
         l.run_id(now->run_id());
         l.event(msg::LifecycleEvent::LOST_SEPARATION);
         lifecycle.write(l);
-        sent += 7;
+        sent += 6;
       }
+      sweeps.write(sweep);
       msg::SpeedAdvisory unknown;
       unknown.share_hold(1.0f);
       unknown.aircraft_id(9999);
@@ -109,7 +113,7 @@ int main(int argc, char** argv) {
       msg::SimClock fake = *now;  // a clock racing ahead
       fake.step(now->step() + 1);
       clocks.write(fake);
-      sent += 2;
+      sent += 3;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

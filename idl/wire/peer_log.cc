@@ -1,0 +1,33 @@
+#include "idl/wire/peer_log.h"
+
+#include "idl/wire/node.h"
+
+namespace atc::wire {
+
+void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* /*participant*/,
+                                       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+  // The GUID prefix differs per participant; name and pid say who it was.
+  const std::string peer = std::string(info.info.m_participantName.c_str()) + " (pid " +
+                           std::to_string(guid_process_id16(info.info.m_guid)) + ")";
+  if (info.status == Info::DROPPED_PARTICIPANT) {
+    ++dropped_;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      dropped_peers_.insert(peer);
+    }
+    sink_(PeerEvent::kDropped, peer);
+  } else if (info.status == Info::DISCOVERED_PARTICIPANT) {
+    bool again = false;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      again = dropped_peers_.erase(peer) > 0;
+    }
+    if (again) {
+      ++found_again_;
+      sink_(PeerEvent::kFoundAgain, peer);
+    }
+  }
+}
+
+}  // namespace atc::wire

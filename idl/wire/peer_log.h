@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// The discovery events of a participant that matter to its process: a peer
+/// dropped because nothing was heard from it for its lease, and one found
+/// again after that. Fast DDS 2.9 then re-matches the peer's endpoints only
+/// if the peer noticed the drop too; a one-sided drop (seen when 2 cores ran
+/// 100 agents that each read every aircraft's state sample) leaves it
+/// unmatched for good, which is why a process wants to know.
+
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <set>
+#include <string>
+
+namespace atc::wire {
+
+enum class PeerEvent { kDropped, kFoundAgain };
+
+class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  /// Called on a Fast DDS thread with the event and the peer's "name (pid P)".
+  using Sink = std::function<void(PeerEvent event, const std::string& peer)>;
+  explicit PeerLog(Sink sink) : sink_(std::move(sink)) {}
+
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+
+  long dropped() const { return dropped_.load(); }
+  long found_again() const { return found_again_.load(); }
+
+ private:
+  Sink sink_;
+  std::atomic<long> dropped_{0};
+  std::atomic<long> found_again_{0};
+  std::mutex mutex_;
+  std::set<std::string> dropped_peers_;  // guarded by mutex_
+};
+
+}  // namespace atc::wire
