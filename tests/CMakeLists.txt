@@ -42,6 +42,9 @@ add_test(NAME cli.runner_repeatable COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli
 # A foreign participant for the tests: spoofed and garbage samples.
 add_executable(atc_rogue runtime/rogue_publisher.cc)
 target_link_libraries(atc_rogue PRIVATE atc_wire CLI11::CLI11 atc_warnings)
+# An observer of atc/aircraft_state, the radar updates by aircraft.
+add_executable(atc_observer runtime/state_observer.cc)
+target_link_libraries(atc_observer PRIVATE atc_wire CLI11::CLI11 atc_warnings)
 
 # Multi-process tests: real processes over real DDS, one domain id each.
 foreach(_t lockstep_equals_inprocess noise_profile kill_agent sigterm bad_config foreign_input realtime_deadline

@@ -218,7 +218,7 @@ class SimProcess {
   void end_state_instance(AircraftId id) {
     msg::AircraftState key;
     key.aircraft_id(id);
-    states_.unregister(key);
+    states_.dispose(key);
   }
 
   /// Keeps the writers alive until every reader acknowledged the last

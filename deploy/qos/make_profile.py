@@ -2,7 +2,7 @@
 """Writes one QoS profile file from profile_template.xml.in.
 
 Every profile has the same topics; two things vary:
-  --surveillance clean|noisy|lossy   the state reader's error model
+  --surveillance clean|noisy|lossy   the sweep reader's error model
   --transport loopback|lan           where packets go
 For a LAN (one file per host), the interface is always named, never "all":
   --interface IP                     this host's address (the only one used)
@@ -49,8 +49,10 @@ PORTS = """        <port>
 # from its aircraft id whose ports are free, inside the domain's 2..244.
 MUTATIONS = """          <mutation_tries>0</mutation_tries>"""
 
-LEASE = """            <!-- A vanished participant is dropped after 4 s. -->
-            <leaseDuration><sec>4</sec></leaseDuration>
+LEASE = """            <!-- A vanished participant is dropped after 10 s. With 4 s,
+                 200 agents starting at once on 2 cores starved processes
+                 long enough for airspace_sim to drop 6 live ones. -->
+            <leaseDuration><sec>10</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>"""
 
 

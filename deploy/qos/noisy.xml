@@ -37,8 +37,10 @@
         <userTransports><transport_id>atc_loopback</transport_id></userTransports>
         <builtin>
           <discovery_config>
-            <!-- A vanished participant is dropped after 4 s. -->
-            <leaseDuration><sec>4</sec></leaseDuration>
+            <!-- A vanished participant is dropped after 10 s. With 4 s,
+                 200 agents starting at once on 2 cores starved processes
+                 long enough for airspace_sim to drop 6 live ones. -->
+            <leaseDuration><sec>10</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>
           <initialPeersList>

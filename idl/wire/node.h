@@ -90,6 +90,11 @@ class Writer {
   void unregister(const Msg& key) const {
     writer_->unregister_instance(const_cast<Msg*>(&key), eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
   }
+  /// Marks the instance with the key of `key` as gone from the world
+  /// (keyed topics): readers, late joiners too, see it disposed.
+  void dispose(const Msg& key) const {
+    writer_->dispose(const_cast<Msg*>(&key), eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+  }
   dds::DataWriter* raw() const { return writer_; }
 
  private:
@@ -218,7 +223,7 @@ class Waiter final {
 /// Fast DDS 2.9 races with their lease-check timer and can fail the
 /// assertion `GUID_t::unknown() != remote_participant->m_guid` in
 /// PDP::check_remote_participant_liveliness (seen in about 1 run in 5 with
-/// 30 agents). Without the goodbye, peers drop it when its lease (4 s)
+/// 30 agents). Without the goodbye, peers drop it when its lease (10 s)
 /// expires, on the timer thread alone. stdio is flushed; the kernel closes
 /// the sockets.
 [[noreturn]] void exit_without_goodbye(int code);

@@ -26,7 +26,7 @@ std::string resolve_qos_profile(const std::string& option);
 /// or if it lacks one of the runtime's profiles.
 void load_qos_profile(const std::string& path);
 
-/// The surveillance model of the "aircraft_state_reader" profile in the file
+/// The surveillance model of the "radar_sweep_reader" profile in the file
 /// `path` itself (not Fast DDS's registry, where the first file loaded would
 /// win), without creating any DDS entity. The in-process runner and the
 /// experiment tool use this; agents read the same properties from their

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # A 30-aircraft lockstep run of case B with DA+DO and the shipped model
 # completes with one aircraft_agent process per aircraft and equals the
-# in-process runner's result aircraft by aircraft.
+# in-process runner's result aircraft by aircraft. An observer of
+# atc/aircraft_state sees every aircraft's reports and its instance ended.
 source "$(dirname "$0")/lib.sh"
 DOMAIN=101
+"$BUILD/tests/atc_observer" --domain $DOMAIN --seconds 200 >"$TMP/observer.out" 2>&1 &
+OBS=$!
+STARTED_PIDS+=("$OBS")
 "$SUPERVISOR" --case B --policy da+do --sims 1 --seed 3 --domain $DOMAIN --out "$TMP/dist" --quiet >"$TMP/sup.out" 2>&1 \
   || { fail "supervisor exit $?"; cat "$TMP/sup.out"; }
 "$RUNNER" --case B --policy da+do --sims 1 --seed 3 --out "$TMP/inproc" --quiet >/dev/null || fail "atc_run failed"
@@ -16,5 +20,7 @@ aircraft=$(body "$TMP/dist/aircraft.csv" | tail -n +2 | wc -l)
 [ "$aircraft" -eq 30 ] && ok "30 aircraft flown" || fail "$aircraft aircraft flown"
 [ "$agents" -eq 30 ] && [ "$pids" -eq 30 ] && ok "30 agent processes, 30 distinct pids" || fail "$agents agent starts, $pids pids"
 grep -q "agent processes started: 30 (replacements: 0)" "$TMP/sup.out" && ok "supervisor counted 30" || fail "supervisor count: $(grep 'agent processes' "$TMP/sup.out")"
+wait "$OBS" && grep -qE "^observer: aircraft 30, ended 30, reports ([3-9][0-9]|[0-9]{3,})," "$TMP/observer.out" \
+  && ok "observer saw 30 aircraft and their ends: $(cat "$TMP/observer.out")" || fail "observer: $(cat "$TMP/observer.out")"
 [ -z "$(leftovers $DOMAIN)" ] && ok "no process left" || fail "processes left: $(leftovers $DOMAIN)"
 finish
