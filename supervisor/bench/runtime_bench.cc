@@ -8,7 +8,7 @@
 //  3. the step time with 10, 50, 100 and 200 aircraft processes in the air
 //     at once (synthetic steady:N sector, plain policy).
 //
-//   runtime_bench [--rounds 2] [--scale 10,50,100,200] [--domain 80]
+//   runtime_bench [--rounds 2] [--scale 10,50,100,200] [--domain 80] [--keep-logs DIR]
 
 #include <algorithm>
 #include <csignal>
@@ -98,18 +98,21 @@ double in_process_s(const std::string& policy, std::uint64_t seed) {
 int main(int argc, char** argv) {
   int rounds = 2, domain = 80;
   std::vector<int> scale{10, 50, 100, 200};
+  fs::path keep_logs;  // copy every run's results and logs here (empty: none)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--rounds" && i + 1 < argc) {
       rounds = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--domain" && i + 1 < argc) {
       domain = std::atoi(argv[++i]);
+    } else if (a == "--keep-logs" && i + 1 < argc) {
+      keep_logs = argv[++i];
     } else if (a == "--scale" && i + 1 < argc) {
       scale.clear();
       std::stringstream list(argv[++i]);
       for (std::string n; std::getline(list, n, ',');) scale.push_back(std::stoi(n));
     } else {
-      std::fprintf(stderr, "usage: runtime_bench [--rounds N] [--scale 10,50,...] [--domain D]\n");
+      std::fprintf(stderr, "usage: runtime_bench [--rounds N] [--scale 10,50,...] [--domain D] [--keep-logs DIR]\n");
       return 2;
     }
   }
@@ -119,6 +122,12 @@ int main(int argc, char** argv) {
   const TempDir tmp_dir{fs::temp_directory_path() / ("atc_runtime_bench_" + std::to_string(::getpid()))};
   const fs::path& tmp = tmp_dir.path;
   fs::create_directories(tmp);
+  const auto keep = [&](const fs::path& out) {
+    if (keep_logs.empty()) return;
+    fs::create_directories(keep_logs);
+    fs::remove_all(keep_logs / out.filename());
+    fs::copy(out, keep_logs / out.filename(), fs::copy_options::recursive);
+  };
 
   std::printf("ATC-DODA runtime: one 30-aircraft simulation of case B, in process vs distributed lockstep "
               "(median of %d interleaved rounds)\n", rounds);
@@ -132,6 +141,7 @@ int main(int argc, char** argv) {
       inproc.push_back(in_process_s(policy, seed));
       last = run_distributed("--case B --policy " + policy + " --seed " + std::to_string(seed), domain, tmp / policy);
       stop_if_asked(tmp_dir);
+      keep(tmp / policy);
       if (!last.ok) std::fprintf(stderr, "distributed run failed, see %s.log\n", (tmp / policy).c_str());
       dist.push_back(last.wall_s);
     }
@@ -144,23 +154,25 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\nstep time with N aircraft processes in the air at once (steady:N:180 sector, plain policy, lockstep)\n");
-  std::printf("%-8s %10s %16s %16s %14s %12s %12s\n", "N", "in air", "step p50 ms", "step p90 ms", "wall s", "agent RSS MB",
-              "holds forced");
+  std::printf("%-8s %10s %16s %16s %14s %12s %12s %12s\n", "N", "in air", "step p50 ms", "step p90 ms", "wall s",
+              "agent RSS MB", "holds forced", "found again");
   for (int n : scale) {
     const Distributed d = run_distributed("--case steady:" + std::to_string(n) +
                                               ":180 --policy baseline --seed 1 --launch-lead 5 --max-waiting-agents " +
                                               std::to_string(n),
                                           domain, tmp / ("steady_" + std::to_string(n)));
     stop_if_asked(tmp_dir);
+    keep(tmp / ("steady_" + std::to_string(n)));
     const auto& at = d.sim_stats.value("step_wall_us_at_max_active", nlohmann::json::object());
-    std::printf("%-8d %10d %16.2f %16.2f %14.1f %12.1f %12d%s\n", n, d.sim_stats.value("max_active", 0),
+    std::printf("%-8d %10d %16.2f %16.2f %14.1f %12.1f %12d %12d%s\n", n, d.sim_stats.value("max_active", 0),
                 at.value("p50", 0.0) / 1e3, at.value("p90", 0.0) / 1e3, d.wall_s,
                 d.agent_stats.value("/agent_peak_rss_kb/median"_json_pointer, 0.0) / 1024.0,
-                d.sim_stats.value("holds_forced", 0), d.ok ? "" : "  (FAILED)");
+                d.sim_stats.value("holds_forced", 0), d.sim_stats.value("peers_found_again", 0), d.ok ? "" : "  (FAILED)");
   }
   std::printf("(in-proc = run_simulation in this process, one thread, model loaded beforehand; distributed = the\n"
               " supervisor command's wall time, process starts and DDS discovery included. rtt = advisory round\n"
               " trip seen by airspace_sim. RSS = peak resident set of each aircraft_agent process. holds forced =\n"
-              " advisories that missed the 60 s lockstep timeout: the aircraft held speed, the run went on.)\n");
+              " advisories that missed the 60 s lockstep timeout: the aircraft held speed, the run went on.\n"
+              " found again = live agents airspace_sim had dropped for their DDS lease and then found again.)\n");
   return 0;  // ~TempDir removes the directory
 }
