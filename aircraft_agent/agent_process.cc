@@ -89,7 +89,7 @@ class Agent {
       }
       if (clock_seen_) {
         const msg::SimClock& c = *clock_seen_;
-        if (c.phase() == msg::RunPhase::RUN_FINISHED || c.phase() == msg::RunPhase::RUN_ABORTED) return finish("run ended");
+        if (c.phase() == msg::RunPhase::RUN_FINISHED || c.phase() == msg::RunPhase::RUN_ABORTED) return finish("run ended", true);
         const auto& ids = c.active_ids();
         const bool own_active = std::binary_search(ids.begin(), ids.end(), o_.aircraft);
         if (c.step() > decided_step_) {
@@ -98,7 +98,7 @@ class Agent {
           } else if (own_active) {
             report_if_stuck(c.step(), ids);
           } else if (!own_active && active_seen_) {
-            return finish("aircraft ended");
+            return finish("aircraft ended", false);
           }
         }
       }
@@ -134,14 +134,19 @@ class Agent {
 
   bool from_simulator(const eprosima::fastrtps::rtps::GUID_t& writer) const { return wire::written_by(writer, o_.sim_pid); }
 
-  int finish(const std::string& why) {
-    // The aircraft is gone: end its instance, so no deadline is watched for it.
-    if (decisions_ > 0) {
-      msg::SpeedAdvisory key;
-      key.aircraft_id(o_.aircraft);
-      advisories_.unregister(key);
+  /// `run_over`: the simulator has finished (and is being stopped), so
+  /// nobody needs the instance's end, and waiting for its acknowledgement
+  /// would only wait out the 2 s (it held every run's end up by 2 s).
+  int finish(const std::string& why, bool run_over) {
+    if (!run_over) {
+      // The aircraft is gone: end its instance, so no deadline is watched for it.
+      if (decisions_ > 0) {
+        msg::SpeedAdvisory key;
+        key.aircraft_id(o_.aircraft);
+        advisories_.unregister(key);
+      }
+      advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
     }
-    advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
     log(why + " after " + std::to_string(decisions_) + " decisions; sweeps rejected " +
         std::to_string(inbox_.rejected()) + ", samples from other processes dropped " + std::to_string(foreign_));
     return 0;
