@@ -136,7 +136,7 @@ class Agent {
 
   /// `run_over`: the simulator has finished (and is being stopped), so
   /// nobody needs the instance's end, and waiting for its acknowledgement
-  /// would only wait out the 2 s (it held every run's end up by 2 s).
+  /// would only wait out the 2 s (it held a run's end up by 2 s).
   int finish(const std::string& why, bool run_over) {
     if (!run_over) {
       // The aircraft is gone: end its instance, so no deadline is watched for it.
@@ -145,11 +145,28 @@ class Agent {
         key.aircraft_id(o_.aircraft);
         advisories_.unregister(key);
       }
-      advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
+      // Up to 2 s for the acknowledgements, less if the run ends meanwhile.
+      const auto until = Clock::now() + std::chrono::seconds(2);
+      while (Clock::now() < until && !run_ended_since()) {
+        if (advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0.05)) == ReturnCode_t::RETCODE_OK) break;
+      }
     }
     log(why + " after " + std::to_string(decisions_) + " decisions; sweeps rejected " +
         std::to_string(inbox_.rejected()) + ", samples from other processes dropped " + std::to_string(foreign_));
     return 0;
+  }
+
+  /// Whether a clock from the simulator that ends the run has arrived.
+  bool run_ended_since() {
+    std::vector<wire::Received<msg::SimClock>> clocks;
+    clock_.take(clocks);
+    for (const auto& c : clocks) {
+      if (from_simulator(c.writer) && c.data.run_id() == o_.run_id &&
+          (c.data.phase() == msg::RunPhase::RUN_FINISHED || c.data.phase() == msg::RunPhase::RUN_ABORTED)) {
+        return true;
+      }
+    }
+    return false;
   }
 
   void decide(const msg::SimClock& c) {
