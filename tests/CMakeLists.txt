@@ -22,10 +22,11 @@ add_executable(atc_unit_tests
 target_link_libraries(atc_unit_tests PRIVATE atc_airspace atc_doda atc_msg GTest::gtest_main atc_warnings)
 
 # Unit tests of the runtime's parts (DDS types; real participants only in
-# the participant-id test, on its own domain).
+# the participant-id and sweep-size tests, each on its own domain).
 add_executable(atc_runtime_unit_tests
   runtime/inbox_test.cc
   runtime/node_ids_test.cc
+  runtime/sweep_size_test.cc
   runtime/supervisor_parts_test.cc
 )
 target_include_directories(atc_runtime_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
