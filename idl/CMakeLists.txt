@@ -7,6 +7,10 @@ set(ATC_IDL_TYPES aircraft_state radar_sweep speed_advisory sim_clock separation
     host_announce launch_request launch_status)
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/atc_msg)
 file(MAKE_DIRECTORY ${_gen_dir})
+# fastddsgen's preprocessed copies (<name>.idl.cc) and the JVM's perf data
+# would otherwise be left in /tmp by every build.
+set(_gen_tmp ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen_tmp)
+file(MAKE_DIRECTORY ${_gen_tmp})
 
 set(_gen_sources)
 foreach(_type IN LISTS ATC_IDL_TYPES)
@@ -16,7 +20,8 @@ foreach(_type IN LISTS ATC_IDL_TYPES)
   add_custom_command(
     OUTPUT ${_out}
     # -replace: without it stale generated files are silently kept.
-    COMMAND ${FASTDDSGEN} -replace -cs -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${_gen_dir} ${_idl}
+    COMMAND ${CMAKE_COMMAND} -E env JAVA_TOOL_OPTIONS=-XX:-UsePerfData
+            ${FASTDDSGEN} -replace -cs -t ${_gen_tmp} -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${_gen_dir} ${_idl}
     DEPENDS ${_idl} ${CMAKE_CURRENT_SOURCE_DIR}/aircraft_state.idl  # included by radar_sweep.idl
     COMMENT "fastddsgen ${_type}.idl"
     VERBATIM)

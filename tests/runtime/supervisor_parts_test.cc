@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
 
 #include "airspace_sim/episode/episode.h"
 #include "airspace_sim/policy/baseline_policies.h"
@@ -92,7 +96,12 @@ TEST(ResultCollector, EventsFromTheWireRebuildTheInProcessResult) {
 }
 
 TEST(ChildProcess, ReportsExitCodesAndSignalsAndStopsByPid) {
-  const std::string log = ::testing::TempDir() + "/child.log";
+  // One file per test process, removed however the test ends.
+  const std::string log = ::testing::TempDir() + "/child_" + std::to_string(::getpid()) + ".log";
+  struct Remove {
+    std::string path;
+    ~Remove() { std::remove(path.c_str()); }
+  } remove_log{log};
   ChildProcess ok({"/bin/sh", "-c", "echo hello"}, log);
   ChildProcess fails({"/bin/sh", "-c", "exit 3"}, log);
   ChildProcess sleeper({"/bin/sleep", "30"}, log);
