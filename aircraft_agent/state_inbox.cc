@@ -22,10 +22,11 @@ std::string StateInbox::check(const msg::RadarSweep& sweep) const {
   if (sweep.step() < 0) return "negative step";
   std::int64_t previous_id = -1;
   for (const msg::AircraftState& s : sweep.reports()) {
-    const std::string of = " (aircraft " + std::to_string(s.aircraft_id()) + ")";
-    if (std::string why = wire::check_state(s, *sector_, run_id_); !why.empty()) return why + of;
-    if (s.step() != sweep.step()) return "report of another step than its sweep" + of;
-    if (static_cast<std::int64_t>(s.aircraft_id()) <= previous_id) return "reports not ascending by aircraft" + of;
+    // Every agent checks every report each step: build text only on failure.
+    const auto of = [&s] { return " (aircraft " + std::to_string(s.aircraft_id()) + ")"; };
+    if (std::string why = wire::check_state(s, *sector_, run_id_); !why.empty()) return why + of();
+    if (s.step() != sweep.step()) return "report of another step than its sweep" + of();
+    if (static_cast<std::int64_t>(s.aircraft_id()) <= previous_id) return "reports not ascending by aircraft" + of();
     previous_id = s.aircraft_id();
   }
   return "";

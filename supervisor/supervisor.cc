@@ -75,12 +75,7 @@ class Supervisor {
                      .qos_profile = o_.qos,
                      .name = "supervisor",
                      .participant_id = wire::kSupervisorParticipantId,
-                     .on_peer_event = [](wire::PeerEvent e, const std::string& peer) {
-                       // Ended agents and simulators are dropped by design (no goodbye).
-                       if (e == wire::PeerEvent::kFoundAgain) {
-                         log_line("supervisor", "peer " + peer + " found again after its lease had expired here");
-                       }
-                     }});
+                     .on_peer_event = wire::log_peers_found_again("supervisor")});
     lifecycle_ = node.reader<msg::AircraftLifecycle>();
     separation_ = node.reader<msg::SeparationEvent>();
     clock_ = node.reader<msg::SimClock>();

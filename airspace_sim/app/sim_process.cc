@@ -35,14 +35,7 @@ class SimProcess {
         sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
         world_(sector_, o.seed),
         node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "airspace_sim", .participant_id = wire::kSimParticipantId,
-               // Agents end without a goodbye, so their drops are the normal
-               // way out; a peer found again is not (see PeerLog).
-               .on_peer_event =
-                   [](wire::PeerEvent e, const std::string& peer) {
-                     if (e == wire::PeerEvent::kFoundAgain) {
-                       log_line("airspace_sim", "peer " + peer + " found again after its lease had expired here");
-                     }
-                   }}),
+               .on_peer_event = wire::log_peers_found_again("airspace_sim")}),
         sweeps_(node_.writer<msg::RadarSweep>()),
         states_(node_.writer<msg::AircraftState>()),
         clock_(node_.writer<msg::SimClock>()),
@@ -90,13 +83,14 @@ class SimProcess {
     const std::int64_t k = world_.step();
     const std::vector<TrackReport> truth = world_.truth_reports();
     picture_.update(k, truth);
-    sweeps_.write(wire::to_sweep(k, truth, *sector_, o_.run_id));
+    const msg::RadarSweep sweep = wire::to_sweep(k, truth, *sector_, o_.run_id);
+    sweeps_.write(sweep);
     active_.clear();
     for (const TrackReport& r : truth) active_.push_back(r.id);
     inbox_.begin_step(k, active_);
     const auto start = Clock::now();
     publish_clock(msg::RunPhase::RUN_STEP);
-    for (const TrackReport& r : truth) states_.write(wire::to_msg(r, *sector_, o_.run_id));
+    for (const msg::AircraftState& s : sweep.reports()) states_.write(s);  // observers: after the clock
     collect(start);
     for (AircraftId id : active_) {
       if (const msg::SpeedAdvisory* a = inbox_.advisory(id)) {

@@ -44,8 +44,8 @@ inline constexpr int kParticipantsPerDomain = 245;
 
 /// Participant ids. The one-host profile announces only to the ports of ids
 /// 0 and 1 (deploy/qos): the two processes every other one talks to. Any
-/// other process takes the first id from kFirstOtherParticipantId whose
-/// ports are free, so agents never announce to one another.
+/// other process takes a free id from kFirstOtherParticipantId up
+/// (NodeOptions::id_search_start), so agents never announce to one another.
 inline constexpr int kSupervisorParticipantId = 0;
 inline constexpr int kSimParticipantId = 1;
 inline constexpr int kFirstOtherParticipantId = 2;
@@ -85,8 +85,8 @@ class Writer {
       throw WireError(std::string("write on ") + TopicTraits<Msg>::kName + " failed");
     }
   }
-  /// Ends the instance with the key of `key` (keyed topics): readers see it
-  /// gone, and late joiners get no old sample of it.
+  /// Ends this writer's instance with the key of `key` (keyed topics): it
+  /// writes no more of it, and no deadline is watched for it.
   void unregister(const Msg& key) const {
     writer_->unregister_instance(const_cast<Msg*>(&key), eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
   }

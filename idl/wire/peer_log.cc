@@ -1,5 +1,6 @@
 #include "idl/wire/peer_log.h"
 
+#include "airspace_sim/util/log.h"
 #include "idl/wire/node.h"
 
 namespace atc::wire {
@@ -28,6 +29,12 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
       sink_(PeerEvent::kFoundAgain, peer);
     }
   }
+}
+
+PeerLog::Sink log_peers_found_again(std::string component) {
+  return [component = std::move(component)](PeerEvent event, const std::string& peer) {
+    if (event == PeerEvent::kFoundAgain) log_line(component, "peer " + peer + " found again after its lease had expired here");
+  };
 }
 
 }  // namespace atc::wire

@@ -2,10 +2,11 @@
 /// @file
 /// The discovery events of a participant that matter to its process: a peer
 /// dropped because nothing was heard from it for its lease, and one found
-/// again after that. Fast DDS 2.9 then re-matches the peer's endpoints only
-/// if the peer noticed the drop too; a one-sided drop (seen when 2 cores ran
-/// 100 agents that each read every aircraft's state sample) leaves it
-/// unmatched for good, which is why a process wants to know.
+/// again after that. After a drop that the peer did not notice, Fast DDS 2.9
+/// does not always match the peer's endpoints again: when 2 cores ran 100
+/// agents that each read every aircraft's state sample, most agents dropped
+/// this way recovered and some never answered again, which is why a process
+/// wants to know.
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
@@ -38,5 +39,10 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   std::mutex mutex_;
   std::set<std::string> dropped_peers_;  // guarded by mutex_
 };
+
+/// A sink for the simulator and the supervisor: logs peers found again as
+/// `component`. Drops are not logged: agents and simulators end without a
+/// goodbye (exit_without_goodbye), so a drop is how they normally leave.
+PeerLog::Sink log_peers_found_again(std::string component);
 
 }  // namespace atc::wire

@@ -37,17 +37,19 @@ void load_qos_profile(const std::string& path) {
   if (xml::XMLProfileManager::fillParticipantAttributes("atc_participant", participant, false) != xml::XMLP_ret::XML_OK) {
     throw WireError("QoS profile " + path + ": no participant profile 'atc_participant'");
   }
-  for (const char* p : {TopicTraits<msg::AircraftState>::kReaderProfile, TopicTraits<msg::RadarSweep>::kReaderProfile, TopicTraits<msg::SpeedAdvisory>::kReaderProfile,
-                        TopicTraits<msg::SimClock>::kReaderProfile, TopicTraits<msg::AircraftLifecycle>::kReaderProfile,
-                        TopicTraits<msg::SeparationEvent>::kReaderProfile, TopicTraits<msg::AgentRoster>::kReaderProfile}) {
+  for (const char* p : {TopicTraits<msg::AircraftState>::kReaderProfile, TopicTraits<msg::RadarSweep>::kReaderProfile,
+                        TopicTraits<msg::SpeedAdvisory>::kReaderProfile, TopicTraits<msg::SimClock>::kReaderProfile,
+                        TopicTraits<msg::AircraftLifecycle>::kReaderProfile, TopicTraits<msg::SeparationEvent>::kReaderProfile,
+                        TopicTraits<msg::AgentRoster>::kReaderProfile}) {
     eprosima::fastrtps::SubscriberAttributes sub;
     if (xml::XMLProfileManager::fillSubscriberAttributes(p, sub, false) != xml::XMLP_ret::XML_OK) {
       throw WireError("QoS profile " + path + ": no data_reader profile '" + p + "'");
     }
   }
-  for (const char* p : {TopicTraits<msg::AircraftState>::kWriterProfile, TopicTraits<msg::RadarSweep>::kWriterProfile, TopicTraits<msg::SpeedAdvisory>::kWriterProfile,
-                        TopicTraits<msg::SimClock>::kWriterProfile, TopicTraits<msg::AircraftLifecycle>::kWriterProfile,
-                        TopicTraits<msg::SeparationEvent>::kWriterProfile, TopicTraits<msg::AgentRoster>::kWriterProfile}) {
+  for (const char* p : {TopicTraits<msg::AircraftState>::kWriterProfile, TopicTraits<msg::RadarSweep>::kWriterProfile,
+                        TopicTraits<msg::SpeedAdvisory>::kWriterProfile, TopicTraits<msg::SimClock>::kWriterProfile,
+                        TopicTraits<msg::AircraftLifecycle>::kWriterProfile, TopicTraits<msg::SeparationEvent>::kWriterProfile,
+                        TopicTraits<msg::AgentRoster>::kWriterProfile}) {
     eprosima::fastrtps::PublisherAttributes pub;
     if (xml::XMLProfileManager::fillPublisherAttributes(p, pub, false) != xml::XMLP_ret::XML_OK) {
       throw WireError("QoS profile " + path + ": no data_writer profile '" + p + "'");

@@ -10,6 +10,7 @@
 #include "atc_msg/separation_eventPubSubTypes.h"
 #include "atc_msg/sim_clockPubSubTypes.h"
 #include "atc_msg/speed_advisoryPubSubTypes.h"
+#include "sweeps.h"
 
 namespace {
 
@@ -45,20 +46,8 @@ TEST(IdlRoundTrip, AircraftState) {
 // More reports than the 100 elements fastddsgen assumes for an unbounded
 // sequence's maximum size: the payload is sized from the sample itself.
 TEST(IdlRoundTrip, RadarSweepOfThreeHundredAircraft) {
-  atc::msg::RadarSweep sweep;
-  sweep.run_id(5);
-  sweep.step(77);
-  sweep.t_s(924.0);
-  for (std::uint32_t id = 0; id < 300; ++id) {
-    atc::msg::AircraftState s;
-    s.aircraft_id(id);
-    s.run_id(5);
-    s.step(77);
-    s.x_m(1000.0 * id);
-    s.tas_mps(200.0 + 0.01 * id);
-    sweep.reports().push_back(s);
-  }
-  EXPECT_GT(atc::msg::RadarSweepPubSubType().getSerializedSizeProvider(&sweep)(),
+  const atc::msg::RadarSweep sweep = atc::testing::sweep_of(300, 5, 77);
+  EXPECT_GT(atc::msg::RadarSweepPubSubType().getSerializedSizeProvider(const_cast<atc::msg::RadarSweep*>(&sweep))(),
             atc::msg::RadarSweepPubSubType().m_typeSize);
   EXPECT_EQ(round_trip<atc::msg::RadarSweepPubSubType>(sweep), sweep);
 }

@@ -10,6 +10,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "idl/wire/node.h"
+#include "../idl/sweeps.h"
 
 namespace atc {
 namespace {
@@ -26,19 +27,7 @@ TEST(RadarSweep, OfAThousandAircraftArrivesWhole) {
   wire::Node agent({.domain_id = kDomain, .qos_profile = qos, .name = "agent", .participant_id = wire::kSupervisorParticipantId});
   auto writer = sim.writer<msg::RadarSweep>();
   auto reader = agent.reader<msg::RadarSweep>();
-  msg::RadarSweep sweep;
-  sweep.run_id(3);
-  sweep.step(12);
-  sweep.t_s(144.0);
-  for (std::uint32_t id = 0; id < 1000; ++id) {
-    msg::AircraftState s;
-    s.aircraft_id(id);
-    s.run_id(3);
-    s.step(12);
-    s.x_m(100.0 * id);
-    s.tas_mps(200.0 + 0.001 * id);
-    sweep.reports().push_back(s);
-  }
+  const msg::RadarSweep sweep = testing::sweep_of(1000, 3, 12);
   writer.write(sweep);  // transient-local: delivered when the reader matches
   wire::Waiter waiter;
   waiter.attach(reader);
