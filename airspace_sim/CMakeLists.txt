@@ -29,6 +29,7 @@ add_library(atc_airspace STATIC
   traffic/kinematics.cc
   traffic/performance.cc
   util/atomic_file.cc
+  util/mapped_file.cc
   util/log.cc
   util/progress_bar.cc
   world/world.cc

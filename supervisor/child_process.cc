@@ -26,6 +26,15 @@ std::string ExitStatus::describe() const {
   return "exit code " + std::to_string(code);
 }
 
+namespace {
+/// How a waited-for child ended, from wait4's status and usage.
+ExitStatus ended(int st, const struct rusage& u) {
+  const double cpu_ms = (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+  return WIFSIGNALED(st) ? ExitStatus{0, WTERMSIG(st), u.ru_maxrss, cpu_ms, {}}
+                         : ExitStatus{WEXITSTATUS(st), 0, u.ru_maxrss, cpu_ms, {}};
+}
+}  // namespace
+
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -72,8 +81,7 @@ bool ChildProcess::poll() {
   struct rusage usage {};
   const pid_t r = ::wait4(pid_, &st, WNOHANG, &usage);
   if (r == pid_) {
-    status_ = WIFSIGNALED(st) ? ExitStatus{0, WTERMSIG(st), usage.ru_maxrss, {}}
-                              : ExitStatus{WEXITSTATUS(st), 0, usage.ru_maxrss, {}};
+    status_ = ended(st, usage);
     return true;
   }
   return false;
@@ -95,7 +103,7 @@ void ChildProcess::stop(std::chrono::milliseconds grace) {
   int st = 0;
   struct rusage usage {};
   ::wait4(pid_, &st, 0, &usage);
-  status_ = ExitStatus{0, SIGKILL, usage.ru_maxrss, {}};
+  status_ = ended(st, usage);
 }
 
 }  // namespace atc

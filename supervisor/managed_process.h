@@ -17,6 +17,7 @@ struct ExitStatus {
   int code = 0;    // exit code, valid when signal == 0
   int signal = 0;  // terminating signal, 0 if it exited
   long max_rss_kb = 0;  // peak resident set size (getrusage ru_maxrss)
+  double cpu_ms = 0.0;  // user + system CPU time the process used
   std::string note;     // why, when not the process itself (its host was lost)
   bool ok() const { return signal == 0 && code == 0 && note.empty(); }
   std::string describe() const;

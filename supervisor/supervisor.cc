@@ -387,18 +387,28 @@ class Supervisor {
     return collector.result(index, seed);
   }
 
-  /// Peak RSS of every agent process of a simulation, and the simulator's.
+  /// Peak RSS and CPU time of every agent process of a simulation, and the simulator's.
   static void write_agent_stats(const std::string& path, const std::map<AircraftId, AgentSlot>& agents,
                                 const ManagedProcess& sim) {
     std::vector<long> rss;
+    std::vector<double> cpu;
     for (const auto& [id, slot] : agents) {
-      if (slot.process->status()) rss.push_back(slot.process->status()->max_rss_kb);
+      if (const auto& st = slot.process->status()) {
+        rss.push_back(st->max_rss_kb);
+        cpu.push_back(st->cpu_ms);
+      }
     }
     std::sort(rss.begin(), rss.end());
+    std::sort(cpu.begin(), cpu.end());
+    const auto median_max = [](const auto& v) {
+      return nlohmann::ordered_json{{"median", v.empty() ? 0 : v[v.size() / 2]}, {"max", v.empty() ? 0 : v.back()}};
+    };
     nlohmann::ordered_json j;
     j["agents"] = rss.size();
-    j["agent_peak_rss_kb"] = {{"median", rss.empty() ? 0 : rss[rss.size() / 2]}, {"max", rss.empty() ? 0 : rss.back()}};
+    j["agent_peak_rss_kb"] = median_max(rss);
+    j["agent_cpu_ms"] = median_max(cpu);
     j["sim_peak_rss_kb"] = sim.status() ? sim.status()->max_rss_kb : 0;
+    j["sim_cpu_ms"] = sim.status() ? sim.status()->cpu_ms : 0.0;
     write_file_atomically(path, j.dump(2) + "\n");
   }
 

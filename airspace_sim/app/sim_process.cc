@@ -137,6 +137,7 @@ class SimProcess {
           log_rejection(g.data, why);
         } else if (inbox_.advisory(g.data.aircraft_id()) != nullptr) {
           round_trip_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+          decide_us_.push_back(g.data.decide_us());
         }
       }
       if (!o_.realtime && inbox_.complete()) return;
@@ -239,6 +240,9 @@ class SimProcess {
     j["advisories"] = round_trip_us_.size();
     j["round_trip_us"] = {{"p50", percentile(round_trip_us_, 0.5)}, {"p90", percentile(round_trip_us_, 0.9)},
                           {"p99", percentile(round_trip_us_, 0.99)}, {"max", percentile(round_trip_us_, 1.0)}};
+    // The agents' own time for a decision (observation, policy), as they report it.
+    j["decide_us"] = {{"p50", percentile(decide_us_, 0.5)}, {"p90", percentile(decide_us_, 0.9)},
+                      {"p99", percentile(decide_us_, 0.99)}, {"max", percentile(decide_us_, 1.0)}};
     j["step_wall_us"] = {{"p50", percentile(step_wall_us_, 0.5)}, {"p90", percentile(step_wall_us_, 0.9)},
                          {"p99", percentile(step_wall_us_, 0.99)}, {"max", percentile(step_wall_us_, 1.0)}};
     double total = 0;
@@ -282,6 +286,7 @@ class SimProcess {
   long holds_forced_ = 0;
   std::set<std::pair<AircraftId, std::string>> logged_rejections_;
   std::vector<double> round_trip_us_;
+  std::vector<double> decide_us_;  // decide_us of the same accepted advisories
   std::vector<double> step_wall_us_;
   std::vector<int> step_active_;
 };

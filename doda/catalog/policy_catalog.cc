@@ -30,7 +30,7 @@ PolicyBundle make_policy(const PolicyOptions& options) {
   const std::string path = options.model_path.empty() ? nn::default_model_path() : options.model_path;
   auto model = std::make_shared<const nn::Model>(nn::load_model(path));
   const nn::ModelInfo& info = model->info;
-  const std::string details = doda::describe(config) + "; model " + nn::model_id(path) + " (" + info.training_case +
+  const std::string details = doda::describe(config) + "; model " + nn::model_id(*model) + " (" + info.training_case +
                               ", seed " + std::to_string(info.training_seed) + ", " + std::to_string(info.episodes) +
                               " episodes)";
   return {[model, config] { return std::make_unique<doda::DodaPolicy>(model, config); }, details, info.observation};

@@ -3,8 +3,10 @@
 #include <boost/crc.hpp>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/mapped_file.h"
 
 namespace atc::nn {
 namespace {
@@ -92,12 +94,13 @@ void save_model(const std::string& path, const Model& model) {
 }
 
 Model load_model(const std::string& path) {
-  std::string data;
+  std::optional<MappedFile> file;
   try {
-    data = read_file(path);
+    file.emplace(path);
   } catch (const std::exception& e) {
     throw ModelError(std::string("model file: ") + e.what());
   }
+  const std::string_view data = file->bytes();
   const auto fail = [&](const std::string& why) -> ModelError { return ModelError("model file " + path + ": " + why); };
   std::size_t pos = 0;
   const auto take = [&](void* dst, std::size_t n, const char* what) {
@@ -133,6 +136,7 @@ Model load_model(const std::string& path) {
   take(&stored, 4, "checksum");
   if (pos != data.size()) throw fail("corrupted (" + std::to_string(data.size() - pos) + " bytes after the checksum)");
   if (stored != expected) throw fail("corrupted (CRC-32 mismatch)");
+  model.checksum = stored;
   try {
     model.info = from_json(nlohmann::json::parse(header));
   } catch (const nlohmann::json::exception& e) {
@@ -145,12 +149,21 @@ Model load_model(const std::string& path) {
   return model;
 }
 
-std::string model_id(const std::string& path) {
-  const std::string data = read_file(path);
+namespace {
+std::string hex8(std::uint32_t v) {
   char buf[16];
-  std::snprintf(buf, sizeof buf, "%08x", data.size() >= 4 ? crc32(data.data(), data.size() - 4) : 0u);
+  std::snprintf(buf, sizeof buf, "%08x", v);
   return buf;
 }
+}  // namespace
+
+std::string model_id(const std::string& path) {
+  const MappedFile file(path);
+  const std::string_view data = file.bytes();
+  return hex8(data.size() >= 4 ? crc32(data.data(), data.size() - 4) : 0u);
+}
+
+std::string model_id(const Model& model) { return hex8(model.checksum); }
 
 std::string default_model_path() { return std::string(ATC_SOURCE_DIR) + "/doda/models/d2mav_a_case_a.model"; }
 

@@ -51,6 +51,7 @@ struct ModelInfo {
 struct Model {
   ModelInfo info;
   Parameters<float> parameters;
+  std::uint32_t checksum = 0;  // CRC-32 of the file as loaded (0 for a model not read from a file)
 };
 
 class ModelError : public std::runtime_error {
@@ -68,6 +69,8 @@ Model load_model(const std::string& path);
 
 /// Eight hex digits of the file's CRC, to name a model in summaries.
 std::string model_id(const std::string& path);
+/// The same for a loaded model (its file is not read again).
+std::string model_id(const Model& model);
 
 /// The shipped model, trained on case A.
 std::string default_model_path();

@@ -3,12 +3,15 @@
 //     thread) and distributed in lockstep (supervisor, airspace_sim, one
 //     aircraft_agent per aircraft), for the plain policy and for DA+DO,
 //     rounds interleaved; the ratio;
-//  2. advisory round-trip percentiles (clock out -> advisory accepted) and
-//     the peak RSS of the agent processes;
+//  2. the CPU time of the whole distributed run, advisory round-trip
+//     percentiles (clock out -> advisory accepted), the peak RSS and CPU
+//     time of the agent processes;
 //  3. the step time with 10, 50, 100 and 200 aircraft processes in the air
 //     at once (synthetic steady:N sector, plain policy).
 //
 //   runtime_bench [--rounds 2] [--scale 10,50,100,200] [--domain 80] [--keep-logs DIR]
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <csignal>
@@ -45,6 +48,7 @@ nlohmann::json read_json(const fs::path& p) {
 
 struct Distributed {
   double wall_s = 0;
+  double cpu_s = 0;  // user + system CPU of every process of the run (supervisor and its children)
   nlohmann::json sim_stats, agent_stats;
   bool ok = false;
 };
@@ -66,14 +70,24 @@ void stop_if_asked(const TempDir& tmp) {
   std::exit(130);
 }
 
+/// CPU time of every waited-for descendant so far: the supervisor waits for
+/// its children, so a run's whole CPU lands here when system() returns.
+double children_cpu_s() {
+  struct rusage u {};
+  ::getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
+
 Distributed run_distributed(const std::string& args, int domain, const fs::path& out) {
   fs::remove_all(out);
   const std::string cmd = atc::build_executable("supervisor/supervisor") + " " + args + " --sims 1 --domain " + std::to_string(domain) +
                           " --sim-stats --quiet --out '" + out.string() + "' >'" + out.string() + ".log' 2>&1";
+  const double cpu0_s = children_cpu_s();
   const auto t0 = Clock::now();
   const int rc = std::system(cmd.c_str());
   Distributed d;
   d.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  d.cpu_s = children_cpu_s() - cpu0_s;
   d.ok = rc == 0;
   d.sim_stats = read_json(out / "logs" / "sim_0000_stats.json");
   d.agent_stats = read_json(out / "logs" / "sim_0000_agents_stats.json");
@@ -131,10 +145,10 @@ int main(int argc, char** argv) {
 
   std::printf("ATC-DODA runtime: one 30-aircraft simulation of case B, in process vs distributed lockstep "
               "(median of %d interleaved rounds)\n", rounds);
-  std::printf("%-9s %11s %13s %7s | %10s %10s %10s | %12s %12s\n", "policy", "in-proc s", "distributed s", "ratio",
-              "rtt p50 ms", "rtt p90 ms", "rtt p99 ms", "agent RSS MB", "max RSS MB");
+  std::printf("%-9s %11s %13s %7s %9s | %10s %10s %10s | %12s %12s %12s\n", "policy", "in-proc s", "distributed s",
+              "ratio", "CPU s", "rtt p50 ms", "rtt p90 ms", "rtt p99 ms", "agent RSS MB", "max RSS MB", "agent CPU ms");
   for (const std::string policy : {"baseline", "da+do"}) {
-    std::vector<double> inproc, dist;
+    std::vector<double> inproc, dist, cpu;
     Distributed last;
     for (int r = 0; r < rounds; ++r) {
       const std::uint64_t seed = 1000 + static_cast<std::uint64_t>(r);
@@ -144,18 +158,20 @@ int main(int argc, char** argv) {
       keep(tmp / policy);
       if (!last.ok) std::fprintf(stderr, "distributed run failed, see %s.log\n", (tmp / policy).c_str());
       dist.push_back(last.wall_s);
+      cpu.push_back(last.cpu_s);
     }
     const auto ms = [&](const char* q) { return last.sim_stats.value("/round_trip_us"_json_pointer / q, 0.0) / 1e3; };
     const auto mb = [&](const char* q) {
       return last.agent_stats.value("/agent_peak_rss_kb"_json_pointer / q, 0.0) / 1024.0;
     };
-    std::printf("%-9s %11.3f %13.2f %7.1f | %10.2f %10.2f %10.2f | %12.1f %12.1f\n", policy.c_str(), median(inproc),
-                median(dist), median(dist) / median(inproc), ms("p50"), ms("p90"), ms("p99"), mb("median"), mb("max"));
+    std::printf("%-9s %11.3f %13.2f %7.1f %9.2f | %10.2f %10.2f %10.2f | %12.1f %12.1f %12.0f\n", policy.c_str(),
+                median(inproc), median(dist), median(dist) / median(inproc), median(cpu), ms("p50"), ms("p90"), ms("p99"),
+                mb("median"), mb("max"), last.agent_stats.value("/agent_cpu_ms/median"_json_pointer, 0.0));
   }
 
   std::printf("\nstep time with N aircraft processes in the air at once (steady:N:180 sector, plain policy, lockstep)\n");
-  std::printf("%-8s %10s %16s %16s %14s %12s %12s %12s\n", "N", "in air", "step p50 ms", "step p90 ms", "wall s",
-              "agent RSS MB", "holds forced", "found again");
+  std::printf("%-8s %10s %16s %16s %14s %9s %12s %12s %12s\n", "N", "in air", "step p50 ms", "step p90 ms", "wall s",
+              "CPU s", "agent RSS MB", "holds forced", "found again");
   for (int n : scale) {
     const Distributed d = run_distributed("--case steady:" + std::to_string(n) +
                                               ":180 --policy baseline --seed 1 --launch-lead 5 --max-waiting-agents " +
@@ -164,15 +180,17 @@ int main(int argc, char** argv) {
     stop_if_asked(tmp_dir);
     keep(tmp / ("steady_" + std::to_string(n)));
     const auto& at = d.sim_stats.value("step_wall_us_at_max_active", nlohmann::json::object());
-    std::printf("%-8d %10d %16.2f %16.2f %14.1f %12.1f %12d %12d%s\n", n, d.sim_stats.value("max_active", 0),
-                at.value("p50", 0.0) / 1e3, at.value("p90", 0.0) / 1e3, d.wall_s,
+    std::printf("%-8d %10d %16.2f %16.2f %14.1f %9.1f %12.1f %12d %12d%s\n", n, d.sim_stats.value("max_active", 0),
+                at.value("p50", 0.0) / 1e3, at.value("p90", 0.0) / 1e3, d.wall_s, d.cpu_s,
                 d.agent_stats.value("/agent_peak_rss_kb/median"_json_pointer, 0.0) / 1024.0,
                 d.sim_stats.value("holds_forced", 0), d.sim_stats.value("peers_found_again", 0), d.ok ? "" : "  (FAILED)");
   }
   std::printf("(in-proc = run_simulation in this process, one thread, model loaded beforehand; distributed = the\n"
-              " supervisor command's wall time, process starts and DDS discovery included. rtt = advisory round\n"
-              " trip seen by airspace_sim. RSS = peak resident set of each aircraft_agent process. holds forced =\n"
-              " advisories that missed the 60 s lockstep timeout: the aircraft held speed, the run went on.\n"
+              " supervisor command's wall time, process starts and DDS discovery included. CPU s = user + system\n"
+              " CPU of all the run's processes (2 cores: at most twice the wall time). rtt = advisory round\n"
+              " trip seen by airspace_sim. RSS, agent CPU = peak resident set and CPU time of an aircraft_agent\n"
+              " process (median). holds forced = advisories that missed the 60 s lockstep timeout: the aircraft\n"
+              " held speed, the run went on.\n"
               " found again = live agents airspace_sim had dropped for their DDS lease and then found again.)\n");
   return 0;  // ~TempDir removes the directory
 }

@@ -122,6 +122,7 @@ class Launcher {
         s.exit_code(st->code);
         s.exit_signal(st->signal);
         s.max_rss_kb(st->max_rss_kb);
+        s.cpu_ms(st->cpu_ms);
       }
     }
     s.reason(reason);

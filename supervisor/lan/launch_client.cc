@@ -38,7 +38,7 @@ class RemoteProcess final : public ManagedProcess {
       }
     }
     if (running()) {
-      client_.tracked_.at(key_).status = ExitStatus{0, SIGKILL, 0, "no answer from host " + host() + " to SIGKILL"};
+      client_.tracked_.at(key_).status = ExitStatus{0, SIGKILL, 0, 0.0, "no answer from host " + host() + " to SIGKILL"};
       client_.hosts_.placed(host(), -1);
     }
   }
@@ -87,10 +87,10 @@ std::vector<std::string> LaunchClient::pump() {
       t.pid = static_cast<pid_t>(s.data.pid());
     } else if (s.data.state() == msg::ENDED) {
       t.status = ExitStatus{static_cast<int>(s.data.exit_code()), static_cast<int>(s.data.exit_signal()),
-                            static_cast<long>(s.data.max_rss_kb()), {}};
+                            static_cast<long>(s.data.max_rss_kb()), s.data.cpu_ms(), {}};
       hosts_.placed(t.start.host, -1);
     } else {
-      t.status = ExitStatus{127, 0, 0, "refused by host " + t.start.host + ": " + s.data.reason().to_string()};
+      t.status = ExitStatus{127, 0, 0, 0.0, "refused by host " + t.start.host + ": " + s.data.reason().to_string()};
       hosts_.placed(t.start.host, -1);
     }
   }
@@ -101,7 +101,7 @@ std::vector<std::string> LaunchClient::pump() {
 
 void LaunchClient::end_on_host(const std::string& host, const std::string& why) {
   for (auto& [key, t] : tracked_) {
-    if (std::get<0>(key) == host && !t.status) t.status = ExitStatus{0, SIGKILL, 0, why};
+    if (std::get<0>(key) == host && !t.status) t.status = ExitStatus{0, SIGKILL, 0, 0.0, why};
   }
 }
 

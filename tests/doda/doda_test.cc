@@ -203,11 +203,21 @@ TEST_F(ModelFileTest, RoundTripsExactly) {
   EXPECT_EQ(m.parameters.flat(), nn::glorot_init(5).flat());
   EXPECT_EQ(m.info.training_case, "case_a");
   EXPECT_EQ(m.info.training_seed, 5u);
+  // The loaded model names itself as its file does, without reading it again.
+  EXPECT_EQ(nn::model_id(m), nn::model_id(path_));
+  EXPECT_NE(m.checksum, 0u);
 }
 
 TEST_F(ModelFileTest, TruncatedCorruptedAndMismatchedFilesAreRefusedClearly) {
   write(bytes_.substr(0, bytes_.size() / 2));
   EXPECT_NE(error().find("truncated"), std::string::npos) << error();
+  write("");
+  EXPECT_NE(error().find("truncated (0 bytes"), std::string::npos) << error();
+  std::filesystem::remove(path_);
+  EXPECT_NE(error().find("cannot open " + path_), std::string::npos) << error();
+  std::filesystem::create_directory(path_);
+  EXPECT_NE(error().find("not a regular file"), std::string::npos) << error();
+  std::filesystem::remove(path_);
   std::string flipped = bytes_;
   flipped[flipped.size() / 2] ^= 0x10;
   write(flipped);

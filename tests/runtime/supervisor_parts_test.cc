@@ -105,10 +105,15 @@ TEST(ChildProcess, ReportsExitCodesAndSignalsAndStopsByPid) {
   ChildProcess ok({"/bin/sh", "-c", "echo hello"}, log);
   ChildProcess fails({"/bin/sh", "-c", "exit 3"}, log);
   ChildProcess sleeper({"/bin/sleep", "30"}, log);
-  while (!ok.poll() || !fails.poll()) {
+  // A busy loop of the shell: its CPU time reaches the exit status.
+  ChildProcess busy({"/bin/sh", "-c", "i=0; while [ $i -lt 200000 ]; do i=$((i+1)); done"}, log);
+  while (!ok.poll() || !fails.poll() || !busy.poll()) {
   }
   EXPECT_TRUE(ok.status()->ok());
   EXPECT_EQ(fails.status()->code, 3);
+  EXPECT_TRUE(busy.status()->ok());
+  EXPECT_GT(busy.status()->cpu_ms, 20.0);
+  EXPECT_LT(ok.status()->cpu_ms, busy.status()->cpu_ms);
   EXPECT_TRUE(sleeper.running());
   sleeper.stop(std::chrono::milliseconds(500));
   EXPECT_FALSE(sleeper.running());
