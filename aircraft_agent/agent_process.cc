@@ -42,7 +42,6 @@ class Agent {
                                                                            : " found again after its lease had expired"));
                     }}),
         sweeps_(node_.reader<msg::RadarSweep>()),
-        clock_(node_.reader<msg::SimClock>()),
         advisories_(node_.writer<msg::SpeedAdvisory>([&](wire::dds::DataWriterQos& q) {
           if (o.deadline_s > 0.0) q.deadline().period = eprosima::fastrtps::Duration_t(o.deadline_s);
         })),
@@ -50,10 +49,7 @@ class Agent {
         picture_(sector_->routes(), surveillance_from_properties(properties_of(sweeps_.raw())), o.seed,
                  sector_->decision_interval_s()),
         inbox_(*sector_, o.run_id) {
-    // Wake on the clock, which follows a step's sweep; wait on the sweeps
-    // only when the clock came first.
-    clock_waiter_.attach(clock_);
-    state_waiter_.attach(sweeps_);
+    waiter_.attach(sweeps_);
     if (!o.trace_path.empty()) {
       trace_.reset(std::fopen(o.trace_path.c_str(), "w"));
       if (!trace_) throw std::runtime_error("cannot write the trace " + o.trace_path);
@@ -65,51 +61,22 @@ class Agent {
     log("started (pid " + std::to_string(::getpid()) + ", policy " + o_.policy.name + ", surveillance " +
         describe(picture_.model()) + ")");
     const auto start = Clock::now();
-    std::vector<wire::Received<msg::RadarSweep>> sweeps;
-    std::vector<wire::Received<msg::SimClock>> clocks;
     while (!stop_.load()) {
-      sweeps.clear();
-      sweeps_.take(sweeps);
-      for (const auto& s : sweeps) {
-        const bool foreign = !from_simulator(s.writer);
-        const std::string why = foreign ? "not from the simulator's process" : inbox_.offer(s.data);
-        if (foreign) ++foreign_;
-        if (!why.empty() && ++state_rejections_logged_ <= 5) {
-          log("rejected the sweep of step " + std::to_string(s.data.step()) + ": " + why);
-        }
-      }
-      clocks.clear();
-      clock_.take(clocks);
-      for (const auto& c : clocks) {
-        if (!from_simulator(c.writer)) {
-          ++foreign_;
-        } else if (c.data.run_id() == o_.run_id) {
-          clock_seen_ = c.data;
-        }
-      }
-      if (clock_seen_) {
-        const msg::SimClock& c = *clock_seen_;
-        if (c.phase() == msg::RunPhase::RUN_FINISHED || c.phase() == msg::RunPhase::RUN_ABORTED) return finish("run ended", true);
-        const auto& ids = c.active_ids();
-        const bool own_active = std::binary_search(ids.begin(), ids.end(), o_.aircraft);
-        if (c.step() > decided_step_) {
-          if (own_active && inbox_.complete(c.step(), ids)) {
-            decide(c);
-          } else if (own_active) {
-            report_if_stuck(c.step(), ids);
-          } else if (!own_active && active_seen_) {
-            return finish("aircraft ended", false);
-          }
+      if (take_sweeps()) return finish("run ended", true);
+      // The newest sweep asks for this step's advisory, if the aircraft is in it.
+      const std::int64_t k = inbox_.latest_step();
+      if (k > decided_step_) {
+        if (inbox_.has(k, o_.aircraft)) {
+          decide(k);
+        } else if (active_seen_) {
+          return finish("aircraft ended", false);
         }
       }
       if (!active_seen_ && Clock::now() - start > std::chrono::duration<double>(o_.start_timeout_s)) {
         log("aircraft never appeared within " + std::to_string(o_.start_timeout_s) + " s");
         return 3;
       }
-      const bool waiting_for_states = clock_seen_ && clock_seen_->step() > decided_step_ &&
-                                      std::binary_search(clock_seen_->active_ids().begin(),
-                                                         clock_seen_->active_ids().end(), o_.aircraft);
-      (waiting_for_states ? state_waiter_ : clock_waiter_).wait(std::chrono::milliseconds(100));
+      waiter_.wait(std::chrono::milliseconds(100));
     }
     return 130;
   }
@@ -117,19 +84,28 @@ class Agent {
  private:
   void log(const std::string& m) const { log_line(name_, m); }
 
-  /// Says once per step, after 10 s, which states a decision still waits for.
-  void report_if_stuck(std::int64_t step, std::span<const std::uint32_t> ids) {
-    const auto now = Clock::now();
-    if (step != waiting_step_) {
-      waiting_step_ = step;
-      waiting_since_ = now;
-      return;
+  /// Takes the sweeps that arrived: the simulator's go to the inbox, others
+  /// are dropped and counted. True when one of them ends the run.
+  bool take_sweeps() {
+    sweeps_buffer_.clear();
+    sweeps_.take(sweeps_buffer_);
+    bool ended = false;
+    for (const auto& s : sweeps_buffer_) {
+      std::string why;
+      if (!from_simulator(s.writer)) {
+        ++foreign_;
+        why = "not from the simulator's process";
+      } else if (s.data.phase() == msg::RunPhase::RUN_FINISHED || s.data.phase() == msg::RunPhase::RUN_ABORTED) {
+        ended = ended || s.data.run_id() == o_.run_id;
+        continue;
+      } else {
+        why = inbox_.offer(s.data);
+      }
+      if (!why.empty() && ++state_rejections_logged_ <= 5) {
+        log("rejected the sweep of step " + std::to_string(s.data.step()) + ": " + why);
+      }
     }
-    if (reported_step_ == step || now - waiting_since_ < std::chrono::seconds(10)) return;
-    reported_step_ = step;
-    std::string list;
-    for (std::uint32_t id : inbox_.missing(step, ids)) list += " " + std::to_string(id);
-    log("step " + std::to_string(step) + ": still waiting after 10 s for the states of aircraft" + list);
+    return ended;
   }
 
   bool from_simulator(const eprosima::fastrtps::rtps::GUID_t& writer) const { return wire::written_by(writer, o_.sim_pid); }
@@ -147,7 +123,7 @@ class Agent {
       }
       // Up to 2 s for the acknowledgements, less if the run ends meanwhile.
       const auto until = Clock::now() + std::chrono::seconds(2);
-      while (Clock::now() < until && !run_ended_since()) {
+      while (Clock::now() < until && !take_sweeps()) {
         if (advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0.05)) == ReturnCode_t::RETCODE_OK) break;
       }
     }
@@ -156,39 +132,26 @@ class Agent {
     return 0;
   }
 
-  /// Whether a clock from the simulator that ends the run has arrived.
-  bool run_ended_since() {
-    std::vector<wire::Received<msg::SimClock>> clocks;
-    clock_.take(clocks);
-    for (const auto& c : clocks) {
-      if (from_simulator(c.writer) && c.data.run_id() == o_.run_id &&
-          (c.data.phase() == msg::RunPhase::RUN_FINISHED || c.data.phase() == msg::RunPhase::RUN_ABORTED)) {
-        return true;
-      }
-    }
-    return false;
-  }
-
-  void decide(const msg::SimClock& c) {
+  void decide(std::int64_t k) {
     const auto t0 = Clock::now();
     // Feed the picture every step received since the last one, in order.
     const TrackReport* own = nullptr;
     std::vector<TrackReport> current;
-    for (auto& [step, reports] : inbox_.take_steps(fed_step_, c.step())) {
+    for (auto& [step, reports] : inbox_.take_steps(fed_step_, k)) {
       picture_.update(step, reports);
       fed_step_ = step;
-      if (step == c.step()) current = std::move(reports);
+      if (step == k) current = std::move(reports);
     }
     for (const TrackReport& r : current) {
       if (r.id == o_.aircraft) own = &r;
     }
-    if (own == nullptr) return;  // cannot happen: complete() saw it
+    if (own == nullptr) return;  // cannot happen: has() saw it
     observe(*sector_, policy_bundle_.observation, *own, picture_.tracks(), obs_);
-    const Decision d = policy_->decide({*sector_, o_.seed, o_.aircraft, c.step(), *own, picture_.tracks(), obs_});
+    const Decision d = policy_->decide({*sector_, o_.seed, o_.aircraft, k, *own, picture_.tracks(), obs_});
     msg::SpeedAdvisory a;
     a.aircraft_id(o_.aircraft);
     a.run_id(o_.run_id);
-    a.step(c.step());
+    a.step(k);
     a.action(wire::to_msg(d.action));
     a.share_slow_down(d.shares[0]);
     a.share_hold(d.shares[1]);
@@ -197,8 +160,8 @@ class Agent {
     a.agent_incarnation(o_.incarnation);
     a.decide_us(std::chrono::duration<float, std::micro>(Clock::now() - t0).count());
     advisories_.write(a);
-    if (trace_) trace(c.step(), d);
-    decided_step_ = c.step();
+    if (trace_) trace(k, d);
+    decided_step_ = k;
     active_seen_ = true;
     ++decisions_;
   }
@@ -227,18 +190,13 @@ class Agent {
   std::unique_ptr<Policy> policy_;
   wire::Node node_;
   wire::Reader<msg::RadarSweep> sweeps_;
-  wire::Reader<msg::SimClock> clock_;
   wire::Writer<msg::SpeedAdvisory> advisories_;
-  wire::Waiter clock_waiter_;
-  wire::Waiter state_waiter_;
+  wire::Waiter waiter_;
+  std::vector<wire::Received<msg::RadarSweep>> sweeps_buffer_;
   TrafficPicture picture_;
   StateInbox inbox_;
   Observation obs_;
-  std::optional<msg::SimClock> clock_seen_;
   std::int64_t decided_step_ = -1;
-  std::int64_t waiting_step_ = -1;
-  std::int64_t reported_step_ = -1;
-  Clock::time_point waiting_since_{};
   std::int64_t fed_step_ = -1;
   bool active_seen_ = false;
   long decisions_ = 0;

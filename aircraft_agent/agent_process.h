@@ -1,11 +1,11 @@
 #pragma once
 /// @file
 /// The aircraft_agent process: one aircraft's decision maker. It subscribes
-/// to the radar states and the clock, builds its own traffic picture and
-/// observation from what it received over DDS (never from the simulator's
-/// memory), runs its policy (plain or DODA) locally, and publishes its
-/// advisory for each step. It ends when its aircraft exits or loses
-/// separation, or when the run ends.
+/// to the radar sweeps, builds its own traffic picture and observation from
+/// what it received over DDS (never from the simulator's memory), runs its
+/// policy (plain or DODA) locally, and publishes its advisory for each sweep
+/// its aircraft is in. It ends when its aircraft is no longer in the sweeps
+/// (it exited or lost separation), or when a sweep says the run ended.
 
 #include <atomic>
 #include <cstdint>
@@ -22,7 +22,7 @@ struct AgentOptions {
   std::uint64_t run_id = 1;
   std::uint32_t aircraft = 0;
   std::uint32_t incarnation = 0;
-  std::uint32_t sim_pid = 0;       // accept states and the clock only from this process (0: any)
+  std::uint32_t sim_pid = 0;       // accept sweeps only from this process (0: any)
   double deadline_s = 0.0;         // real time: offered advisory deadline (0: none)
   int domain = 0;
   std::string qos;

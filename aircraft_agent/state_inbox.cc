@@ -1,5 +1,7 @@
 #include "aircraft_agent/state_inbox.h"
 
+#include <algorithm>
+
 #include "idl/wire/mapping.h"
 #include "idl/wire/sample_checks.h"
 
@@ -14,6 +16,7 @@ std::string StateInbox::offer(const msg::RadarSweep& sweep) {
   }
   auto& step = steps_[sweep.step()];
   for (const msg::AircraftState& s : sweep.reports()) step[s.aircraft_id()] = wire::from_msg(s);
+  latest_step_ = std::max(latest_step_, sweep.step());
   return "";
 }
 
@@ -32,17 +35,9 @@ std::string StateInbox::check(const msg::RadarSweep& sweep) const {
   return "";
 }
 
-bool StateInbox::complete(std::int64_t step, std::span<const std::uint32_t> active) const {
-  return missing(step, active).empty();
-}
-
-std::vector<std::uint32_t> StateInbox::missing(std::int64_t step, std::span<const std::uint32_t> active) const {
+bool StateInbox::has(std::int64_t step, std::uint32_t aircraft) const {
   const auto it = steps_.find(step);
-  std::vector<std::uint32_t> out;
-  for (std::uint32_t id : active) {
-    if (it == steps_.end() || !it->second.contains(id)) out.push_back(id);
-  }
-  return out;
+  return it != steps_.end() && it->second.contains(aircraft);
 }
 
 std::vector<std::pair<std::int64_t, std::vector<TrackReport>>> StateInbox::take_steps(std::int64_t after,

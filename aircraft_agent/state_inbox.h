@@ -1,14 +1,13 @@
 #pragma once
 /// @file
 /// The radar sweeps an agent has received, by decision step, with bad
-/// sweeps rejected and counted. It says when a step's picture is
-/// complete (a state from every aircraft the clock lists) and hands the
-/// steps over in order, so the agent's traffic picture sees the same
-/// sequence of updates as the in-process runner's.
+/// sweeps rejected and counted. It says which step is the newest and
+/// whether an aircraft is in it, and hands the steps over in order, so the
+/// agent's traffic picture sees the same sequence of updates as the
+/// in-process runner's.
 
 #include <cstdint>
 #include <map>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -26,10 +25,11 @@ class StateInbox final {
   /// A sweep with one bad report is rejected whole: never half a picture.
   std::string offer(const msg::RadarSweep& sweep);
 
-  /// Whether states of `step` from every aircraft in `active` have arrived.
-  bool complete(std::int64_t step, std::span<const std::uint32_t> active) const;
-  /// The aircraft of `active` whose state of `step` has not arrived.
-  std::vector<std::uint32_t> missing(std::int64_t step, std::span<const std::uint32_t> active) const;
+  /// The newest step whose sweep was accepted, -1 before the first (steps
+  /// handed over by take_steps still count).
+  std::int64_t latest_step() const { return latest_step_; }
+  /// Whether the sweep of `step` (not yet handed over) has a report of `aircraft`.
+  bool has(std::int64_t step, std::uint32_t aircraft) const;
 
   /// The reports of every step after `after` up to `upto` (ascending), each
   /// step's reports ascending by id; earlier steps are forgotten.
@@ -44,6 +44,7 @@ class StateInbox final {
   const Sector* sector_;
   std::uint64_t run_id_;
   std::map<std::int64_t, std::map<std::uint32_t, TrackReport>> steps_;
+  std::int64_t latest_step_ = -1;
   long rejected_ = 0;
   std::map<std::string, long> reasons_;
 };

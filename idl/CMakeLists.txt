@@ -22,7 +22,8 @@ foreach(_type IN LISTS ATC_IDL_TYPES)
     # -replace: without it stale generated files are silently kept.
     COMMAND ${CMAKE_COMMAND} -E env JAVA_TOOL_OPTIONS=-XX:-UsePerfData
             ${FASTDDSGEN} -replace -cs -t ${_gen_tmp} -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${_gen_dir} ${_idl}
-    DEPENDS ${_idl} ${CMAKE_CURRENT_SOURCE_DIR}/aircraft_state.idl  # included by radar_sweep.idl
+    # aircraft_state.idl and sim_clock.idl are included by radar_sweep.idl
+    DEPENDS ${_idl} ${CMAKE_CURRENT_SOURCE_DIR}/aircraft_state.idl ${CMAKE_CURRENT_SOURCE_DIR}/sim_clock.idl
     COMMENT "fastddsgen ${_type}.idl"
     VERBATIM)
   list(APPEND _gen_sources ${_gen_dir}/${_type}.cxx ${_gen_dir}/${_type}PubSubTypes.cxx)

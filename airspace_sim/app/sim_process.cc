@@ -67,7 +67,11 @@ class SimProcess {
     for (const AircraftState& a : world_.active()) publish_lifecycle(a, msg::LifecycleEvent::SPAWNED, 0, 0.0);
     while (!world_.finished() && !stop_.load()) step();
     const bool finished = world_.finished();
-    publish_clock(finished ? msg::RunPhase::RUN_FINISHED : msg::RunPhase::RUN_ABORTED);
+    const msg::RunPhase end = finished ? msg::RunPhase::RUN_FINISHED : msg::RunPhase::RUN_ABORTED;
+    msg::RadarSweep last = wire::to_sweep(world_.step(), {}, *sector_, o_.run_id);  // no reports: nobody to answer
+    last.phase(end);
+    sweeps_.write(last);
+    publish_clock(end);
     write_stats();
     log("run " + std::to_string(o_.run_id) + (finished ? " finished" : " stopped") + " after " +
         std::to_string(world_.step()) + " steps; advisories rejected " + std::to_string(inbox_.rejected()) +
@@ -83,12 +87,13 @@ class SimProcess {
     const std::int64_t k = world_.step();
     const std::vector<TrackReport> truth = world_.truth_reports();
     picture_.update(k, truth);
-    const msg::RadarSweep sweep = wire::to_sweep(k, truth, *sector_, o_.run_id);
-    sweeps_.write(sweep);
     active_.clear();
     for (const TrackReport& r : truth) active_.push_back(r.id);
     inbox_.begin_step(k, active_);
+    // The sweep asks the agents for their advisories (they do not read the clock).
+    const msg::RadarSweep sweep = wire::to_sweep(k, truth, *sector_, o_.run_id);
     const auto start = Clock::now();
+    sweeps_.write(sweep);
     publish_clock(msg::RunPhase::RUN_STEP);
     for (const msg::AircraftState& s : sweep.reports()) states_.write(s);  // observers: after the clock
     collect(start);
@@ -225,7 +230,7 @@ class SimProcess {
     const eprosima::fastrtps::Duration_t slice(0.05);
     while (Clock::now() < until && !stop_.load()) {
       bool all = true;
-      for (auto* w : {lifecycle_.raw(), separation_.raw(), clock_.raw()}) {
+      for (auto* w : {lifecycle_.raw(), separation_.raw(), clock_.raw(), sweeps_.raw()}) {
         all = w->wait_for_acknowledgments(slice) == ReturnCode_t::RETCODE_OK && all;
       }
       if (all) return;

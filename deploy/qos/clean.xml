@@ -67,7 +67,8 @@
          lockstep needs under packet loss. -->
 
     <!-- atc/radar_sweep: a step's radar updates of every aircraft, one
-         sample a step (sim -> agents). Reliable (lockstep needs every
+         sample a step (sim -> agents); it is also the agents' clock (the
+         run's last sweep says it ended). Reliable (lockstep needs every
          sweep). Transient-local, last 8: a late or replacement agent
          receives the recent sweeps at once and rebuilds the same traffic
          picture (delay + coast <= 7 updates). The reader keeps all: a
@@ -140,8 +141,9 @@
       </qos>
     </data_reader>
 
-    <!-- atc/sim_clock: one sample per step, single instance; transient-local
-         so a joining agent learns the current step at once. -->
+    <!-- atc/sim_clock: one sample per step, single instance, for the
+         supervisor and observers (agents take the sweep as their clock);
+         transient-local so a joining reader learns the current step at once. -->
     <data_writer profile_name="sim_clock_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>

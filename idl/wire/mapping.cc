@@ -31,6 +31,7 @@ msg::RadarSweep to_sweep(std::int64_t step, std::span<const TrackReport> reports
   sweep.run_id(run_id);
   sweep.step(step);
   sweep.t_s(static_cast<double>(step) * sector.decision_interval_s());
+  sweep.phase(msg::RunPhase::RUN_STEP);
   sweep.reports().reserve(reports.size());
   for (const TrackReport& r : reports) sweep.reports().push_back(to_msg(r, sector, run_id));
   return sweep;

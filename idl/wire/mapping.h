@@ -21,7 +21,8 @@ namespace atc::wire {
 
 msg::AircraftState to_msg(const TrackReport& r, const Sector& sector, std::uint64_t run_id);
 TrackReport from_msg(const msg::AircraftState& s);
-/// The sweep of step `step`: `reports` (of that step, ascending by id) in one sample.
+/// The sweep of step `step`: `reports` (of that step, ascending by id) in
+/// one sample, phase RUN_STEP.
 msg::RadarSweep to_sweep(std::int64_t step, std::span<const TrackReport> reports, const Sector& sector,
                          std::uint64_t run_id);
 

@@ -12,6 +12,7 @@ inline msg::RadarSweep sweep_of(std::uint32_t aircraft, std::uint64_t run_id, st
   sweep.run_id(run_id);
   sweep.step(step);
   sweep.t_s(12.0 * static_cast<double>(step));
+  sweep.phase(msg::RunPhase::RUN_STEP);
   for (std::uint32_t id = 0; id < aircraft; ++id) {
     msg::AircraftState s;
     s.aircraft_id(id);

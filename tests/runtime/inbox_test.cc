@@ -102,7 +102,7 @@ TEST(AdvisoryInbox, AnAdvisoryBeforeTheRosterEntryWaitsForIt) {
   EXPECT_TRUE(inbox.complete());
 }
 
-TEST(StateInbox, RejectsBadSweepsWholeAndReportsCompleteSteps) {
+TEST(StateInbox, RejectsBadSweepsWholeAndSaysWhoIsInTheNewest) {
   auto sector = testing::shipped("B");
   World world(sector, 3);
   StateInbox inbox(*sector, 7);
@@ -126,12 +126,13 @@ TEST(StateInbox, RejectsBadSweepsWholeAndReportsCompleteSteps) {
             std::string::npos);
   EXPECT_NE(inbox.offer(wire::to_sweep(0, truth, *sector, 8)).find("another run"), std::string::npos);
   EXPECT_EQ(inbox.rejected(), 6);
-  EXPECT_FALSE(inbox.complete(0, ids));  // nothing of a rejected sweep was kept
-  EXPECT_EQ(inbox.missing(0, ids), ids);
+  EXPECT_EQ(inbox.latest_step(), -1);  // nothing of a rejected sweep was kept
+  EXPECT_FALSE(inbox.has(0, ids[0]));
   EXPECT_EQ(inbox.offer(good), "");
-  EXPECT_TRUE(inbox.complete(0, ids));
-  EXPECT_TRUE(inbox.missing(0, ids).empty());
-  EXPECT_EQ(inbox.missing(1, ids), ids);  // nothing of the next step yet
+  EXPECT_EQ(inbox.latest_step(), 0);
+  for (std::uint32_t id : ids) EXPECT_TRUE(inbox.has(0, id));
+  EXPECT_FALSE(inbox.has(0, 999));   // not in the air
+  EXPECT_FALSE(inbox.has(1, ids[0]));  // nothing of the next step yet
   const auto steps = inbox.take_steps(-1, 0);
   ASSERT_EQ(steps.size(), 1u);
   ASSERT_EQ(steps[0].second.size(), truth.size());
@@ -140,6 +141,8 @@ TEST(StateInbox, RejectsBadSweepsWholeAndReportsCompleteSteps) {
     EXPECT_EQ(steps[0].second[i].tas_mps, truth[i].tas_mps);
     EXPECT_EQ(steps[0].second[i].along_track_m, truth[i].along_track_m);
   }
+  EXPECT_EQ(inbox.latest_step(), 0);  // still the newest once handed over
+  EXPECT_FALSE(inbox.has(0, ids[0]));
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // what a broken or hostile node might: well-formed advisories for real
 // aircraft from a process that is not their agent (spoofed, with a made-up
 // pid), advisories with garbage actions and NaN shares, stale and future
-// steps, advisories for unknown aircraft, and radar sweeps of NaN reports.
+// steps, advisories for unknown aircraft, radar sweeps of NaN reports and
+// sweeps that say the run has ended.
 // Nothing of it may be applied; every piece must be counted.
 //
 //   atc_rogue --domain D --seconds S [--qos FILE]
@@ -103,7 +104,13 @@ int main(int argc, char** argv) {
         lifecycle.write(l);
         sent += 6;
       }
+      sweep.phase(msg::RunPhase::RUN_STEP);
       sweeps.write(sweep);
+      msg::RadarSweep end;  // "the run is over": no agent may stop for it
+      end.run_id(now->run_id());
+      end.step(now->step());
+      end.phase(msg::RunPhase::RUN_FINISHED);
+      sweeps.write(end);
       msg::SpeedAdvisory unknown;
       unknown.share_hold(1.0f);
       unknown.aircraft_id(9999);
@@ -113,7 +120,7 @@ int main(int argc, char** argv) {
       msg::SimClock fake = *now;  // a clock racing ahead
       fake.step(now->step() + 1);
       clocks.write(fake);
-      sent += 3;
+      sent += 4;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
