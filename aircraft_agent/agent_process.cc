@@ -72,6 +72,14 @@ class Agent {
           return finish("aircraft ended", false);
         }
       }
+      if (!sweep_seen_ && Clock::now() - start > std::chrono::duration<double>(o_.first_sweep_timeout_s)) {
+        eprosima::fastdds::dds::SubscriptionMatchedStatus matched;
+        sweeps_.raw()->get_subscription_matched_status(matched);
+        log("no radar sweep from the simulator within " + std::to_string(o_.first_sweep_timeout_s) +
+            " s (the sweep reader is matched with " + std::to_string(matched.current_count) +
+            " writers); leaving for a replacement");
+        return 4;
+      }
       if (!active_seen_ && Clock::now() - start > std::chrono::duration<double>(o_.start_timeout_s)) {
         log("aircraft never appeared within " + std::to_string(o_.start_timeout_s) + " s");
         return 3;
@@ -97,9 +105,11 @@ class Agent {
         why = "not from the simulator's process";
       } else if (s.data.phase() == msg::RunPhase::RUN_FINISHED || s.data.phase() == msg::RunPhase::RUN_ABORTED) {
         ended = ended || s.data.run_id() == o_.run_id;
+        sweep_seen_ = sweep_seen_ || s.data.run_id() == o_.run_id;
         continue;
       } else {
         why = inbox_.offer(s.data);
+        sweep_seen_ = sweep_seen_ || why.empty();
       }
       if (!why.empty() && ++state_rejections_logged_ <= 5) {
         log("rejected the sweep of step " + std::to_string(s.data.step()) + ": " + why);
@@ -199,6 +209,7 @@ class Agent {
   std::int64_t decided_step_ = -1;
   std::int64_t fed_step_ = -1;
   bool active_seen_ = false;
+  bool sweep_seen_ = false;  // a sweep of this run from the simulator was accepted
   long decisions_ = 0;
   long foreign_ = 0;
   int state_rejections_logged_ = 0;

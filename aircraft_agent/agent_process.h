@@ -27,11 +27,16 @@ struct AgentOptions {
   int domain = 0;
   std::string qos;
   double start_timeout_s = 120.0;  // give up if the aircraft never appears
+  // Leave (exit 4, the supervisor starts a replacement) if no sweep of the
+  // simulator arrived by then: the sweeps do not reach this process. Seen
+  // once: 21 agents started within one second of a steady:50 run never
+  // received a sweep, while their replacements received them at once.
+  double first_sweep_timeout_s = 30.0;
   std::string trace_path;          // optional CSV: every observation and decision
 };
 
 /// Returns the exit code: 0 aircraft or run ended, 3 the aircraft never
-/// appeared, 130 stopped, 1 runtime failure.
+/// appeared, 4 no sweep arrived, 130 stopped, 1 runtime failure.
 int run_aircraft_agent(const AgentOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace atc

@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   app.add_option("--start-timeout", o.start_timeout_s, "Seconds to wait for the aircraft to appear")->check(CLI::PositiveNumber);
+  app.add_option("--first-sweep-timeout", o.first_sweep_timeout_s,
+                 "Seconds to wait for the simulator's first radar sweep before leaving (exit 4) for a replacement")
+      ->check(CLI::PositiveNumber);
   app.add_option("--sim-pid", o.sim_pid, "Take radar sweeps only from this process (0: any)");
   app.add_option("--deadline", o.deadline_s, "Real time: seconds within which each advisory is due (0: none)");
   app.add_option("--trace", o.trace_path, "Write every observation and decision to this CSV file");

@@ -318,7 +318,7 @@ class Supervisor {
 
       // An agent that fails (non-zero exit, signal) while its aircraft has not
       // ended died: its aircraft holds, a replacement starts. Exit 0 means
-      // the agent saw its aircraft leave the clock's active list: its
+      // the agent saw its aircraft leave the sweeps: its
       // lifecycle event may simply not have arrived here yet.
       for (auto& [id, slot] : agents) {
         if (slot.end_seen || !slot.process->poll()) continue;

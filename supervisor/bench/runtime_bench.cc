@@ -141,6 +141,8 @@ int main(int argc, char** argv) {
     fs::create_directories(keep_logs);
     fs::remove_all(keep_logs / out.filename());
     fs::copy(out, keep_logs / out.filename(), fs::copy_options::recursive);
+    const fs::path console = out.string() + ".log";  // the supervisor's own output
+    if (fs::exists(console)) fs::copy_file(console, keep_logs / console.filename(), fs::copy_options::overwrite_existing);
   };
 
   std::printf("ATC-DODA runtime: one 30-aircraft simulation of case B, in process vs distributed lockstep "

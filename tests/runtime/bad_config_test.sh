@@ -29,4 +29,11 @@ expect bad_doda "--doda-m: disturbed states must be in" --case B --policy da+do 
 for exe in "$SUPERVISOR" "$SIM" "$AGENT" "$RUNNER" "$BUILD/doda/atc_train"; do
   "$exe" --help >"$TMP/help" 2>&1 && grep -q "Usage" "$TMP/help" && ok "$(basename "$exe") --help" || fail "$(basename "$exe") --help"
 done
+# An agent that receives no sweep (here: no simulator at all) leaves with
+# exit 4, for the supervisor to start a replacement, instead of waiting out
+# its aircraft's start timeout.
+"$AGENT" --aircraft-id 3 --run-id 1 --case B --policy hold --domain 105 --first-sweep-timeout 1 >"$TMP/agent.out" 2>&1; code=$?
+[ "$code" -eq 4 ] && grep -q "no radar sweep from the simulator within 1.* matched with 0 writers" "$TMP/agent.out" \
+  && ok "agent without sweeps: exit 4, $(grep -o 'no radar sweep.*' "$TMP/agent.out" | cut -c1-80)" \
+  || { fail "agent without sweeps: exit $code"; cat "$TMP/agent.out"; }
 finish
