@@ -25,7 +25,7 @@ for b in "${which[@]}"; do
         DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null
       fi
       "$BUILD_DIR/doda/atc_decision_bench" --rounds 3 ;;
-    runtime) "$BUILD_DIR/supervisor/atc_runtime_bench" --rounds 2 ;;
+    runtime) "$BUILD_DIR/supervisor/atc_runtime_bench" --rounds 3 ;;
     *) echo "unknown benchmark '$b' (core, decision, runtime)" >&2; exit 2 ;;
   esac
   echo

@@ -9,10 +9,11 @@
 //  3. the step time with 10, 50, 100 and 200 aircraft processes in the air
 //     at once (synthetic steady:N sector, plain policy).
 //
-//   runtime_bench [--rounds 2] [--scale 10,50,100,200] [--domain 80] [--keep-logs DIR]
+//   atc_runtime_bench [--rounds 3] [--scale 10,50,100,200] [--domain 80] [--keep-logs DIR]
 
 #include <sys/resource.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <csignal>
 #include <chrono>
@@ -21,7 +22,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -110,26 +110,18 @@ double in_process_s(const std::string& policy, std::uint64_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int rounds = 2, domain = 80;
+  int rounds = 3, domain = 80;
   std::vector<int> scale{10, 50, 100, 200};
-  fs::path keep_logs;  // copy every run's results and logs here (empty: none)
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--rounds" && i + 1 < argc) {
-      rounds = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--domain" && i + 1 < argc) {
-      domain = std::atoi(argv[++i]);
-    } else if (a == "--keep-logs" && i + 1 < argc) {
-      keep_logs = argv[++i];
-    } else if (a == "--scale" && i + 1 < argc) {
-      scale.clear();
-      std::stringstream list(argv[++i]);
-      for (std::string n; std::getline(list, n, ',');) scale.push_back(std::stoi(n));
-    } else {
-      std::fprintf(stderr, "usage: runtime_bench [--rounds N] [--scale 10,50,...] [--domain D] [--keep-logs DIR]\n");
-      return 2;
-    }
-  }
+  std::string keep_logs;  // copy every run's results and logs here (empty: none)
+  CLI::App app{"atc_runtime_bench: the distributed runtime against the in-process runner, side by side."};
+  app.add_option("--rounds", rounds, "Interleaved rounds of the 30-aircraft runs (the median is shown)")
+      ->check(CLI::Range(1, 100));
+  app.add_option("--scale", scale, "Aircraft processes in the air at once for the step-time table")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 240));
+  app.add_option("--domain", domain, "DDS domain id of the runs")->check(CLI::Range(0, 115));
+  app.add_option("--keep-logs", keep_logs, "Copy every run's results and logs into this directory");
+  CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured, also in a file
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -138,11 +130,12 @@ int main(int argc, char** argv) {
   fs::create_directories(tmp);
   const auto keep = [&](const fs::path& out) {
     if (keep_logs.empty()) return;
-    fs::create_directories(keep_logs);
-    fs::remove_all(keep_logs / out.filename());
-    fs::copy(out, keep_logs / out.filename(), fs::copy_options::recursive);
+    const fs::path dir(keep_logs);
+    fs::create_directories(dir);
+    fs::remove_all(dir / out.filename());
+    fs::copy(out, dir / out.filename(), fs::copy_options::recursive);
     const fs::path console = out.string() + ".log";  // the supervisor's own output
-    if (fs::exists(console)) fs::copy_file(console, keep_logs / console.filename(), fs::copy_options::overwrite_existing);
+    if (fs::exists(console)) fs::copy_file(console, dir / console.filename(), fs::copy_options::overwrite_existing);
   };
 
   std::printf("ATC-DODA runtime: one 30-aircraft simulation of case B, in process vs distributed lockstep "
