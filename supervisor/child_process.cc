@@ -102,8 +102,11 @@ void ChildProcess::stop(std::chrono::milliseconds grace) {
   ::kill(pid_, SIGKILL);
   int st = 0;
   struct rusage usage {};
-  ::wait4(pid_, &st, 0, &usage);
-  status_ = ended(st, usage);
+  pid_t r = -1;
+  do {
+    r = ::wait4(pid_, &st, 0, &usage);
+  } while (r < 0 && errno == EINTR);
+  status_ = r == pid_ ? ended(st, usage) : ExitStatus{0, SIGKILL, 0, 0.0, {}};
 }
 
 }  // namespace atc
