@@ -131,9 +131,10 @@ class Agent {
         key.aircraft_id(o_.aircraft);
         advisories_.unregister(key);
       }
-      // Up to 2 s for the acknowledgements, less if the run ends meanwhile.
+      // Up to 2 s for the acknowledgements, less if the run ends or a stop
+      // signal comes meanwhile (a killed supervisor's SIGTERM must end us at once).
       const auto until = Clock::now() + std::chrono::seconds(2);
-      while (Clock::now() < until && !take_sweeps()) {
+      while (Clock::now() < until && !stop_.load() && !take_sweeps()) {
         if (advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0.05)) == ReturnCode_t::RETCODE_OK) break;
       }
     }
