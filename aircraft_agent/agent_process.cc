@@ -68,11 +68,11 @@ class Agent {
       if (k > decided_step_) {
         if (inbox_.has(k, o_.aircraft)) {
           decide(k);
-        } else if (active_seen_) {
+        } else if (decisions_ > 0) {
           return finish("aircraft ended", false);
         }
       }
-      if (!sweep_seen_ && Clock::now() - start > std::chrono::duration<double>(o_.first_sweep_timeout_s)) {
+      if (inbox_.latest_step() < 0 && Clock::now() - start > std::chrono::duration<double>(o_.first_sweep_timeout_s)) {
         eprosima::fastdds::dds::SubscriptionMatchedStatus matched;
         sweeps_.raw()->get_subscription_matched_status(matched);
         log("no radar sweep from the simulator within " + std::to_string(o_.first_sweep_timeout_s) +
@@ -80,7 +80,7 @@ class Agent {
             " writers); leaving for a replacement");
         return 4;
       }
-      if (!active_seen_ && Clock::now() - start > std::chrono::duration<double>(o_.start_timeout_s)) {
+      if (decisions_ == 0 && Clock::now() - start > std::chrono::duration<double>(o_.start_timeout_s)) {
         log("aircraft never appeared within " + std::to_string(o_.start_timeout_s) + " s");
         return 3;
       }
@@ -105,11 +105,9 @@ class Agent {
         why = "not from the simulator's process";
       } else if (s.data.phase() == msg::RunPhase::RUN_FINISHED || s.data.phase() == msg::RunPhase::RUN_ABORTED) {
         ended = ended || s.data.run_id() == o_.run_id;
-        sweep_seen_ = sweep_seen_ || s.data.run_id() == o_.run_id;
         continue;
       } else {
         why = inbox_.offer(s.data);
-        sweep_seen_ = sweep_seen_ || why.empty();
       }
       if (!why.empty() && ++state_rejections_logged_ <= 5) {
         log("rejected the sweep of step " + std::to_string(s.data.step()) + ": " + why);
@@ -173,7 +171,6 @@ class Agent {
     advisories_.write(a);
     if (trace_) trace(k, d);
     decided_step_ = k;
-    active_seen_ = true;
     ++decisions_;
   }
 
@@ -209,8 +206,6 @@ class Agent {
   Observation obs_;
   std::int64_t decided_step_ = -1;
   std::int64_t fed_step_ = -1;
-  bool active_seen_ = false;
-  bool sweep_seen_ = false;  // a sweep of this run from the simulator was accepted
   long decisions_ = 0;
   long foreign_ = 0;
   int state_rejections_logged_ = 0;

@@ -21,10 +21,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using wire::Received;
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
+/// p50, p90, p99 and max of `v` (all 0 when empty).
+nlohmann::ordered_json percentiles(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1), q * static_cast<double>(v.size())))];
+  const auto at = [&v](double q) {
+    if (v.empty()) return 0.0;
+    return v[static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1), q * static_cast<double>(v.size())))];
+  };
+  return {{"p50", at(0.5)}, {"p90", at(0.9)}, {"p99", at(0.99)}, {"max", at(1.0)}};
 }
 
 class SimProcess {
@@ -243,13 +247,10 @@ class SimProcess {
     j["run_id"] = o_.run_id;
     j["steps"] = world_.step();
     j["advisories"] = round_trip_us_.size();
-    j["round_trip_us"] = {{"p50", percentile(round_trip_us_, 0.5)}, {"p90", percentile(round_trip_us_, 0.9)},
-                          {"p99", percentile(round_trip_us_, 0.99)}, {"max", percentile(round_trip_us_, 1.0)}};
+    j["round_trip_us"] = percentiles(round_trip_us_);
     // The agents' own time for a decision (observation, policy), as they report it.
-    j["decide_us"] = {{"p50", percentile(decide_us_, 0.5)}, {"p90", percentile(decide_us_, 0.9)},
-                      {"p99", percentile(decide_us_, 0.99)}, {"max", percentile(decide_us_, 1.0)}};
-    j["step_wall_us"] = {{"p50", percentile(step_wall_us_, 0.5)}, {"p90", percentile(step_wall_us_, 0.9)},
-                         {"p99", percentile(step_wall_us_, 0.99)}, {"max", percentile(step_wall_us_, 1.0)}};
+    j["decide_us"] = percentiles(decide_us_);
+    j["step_wall_us"] = percentiles(step_wall_us_);
     double total = 0;
     for (double v : step_wall_us_) total += v;
     j["step_wall_us_mean"] = step_wall_us_.empty() ? 0.0 : total / static_cast<double>(step_wall_us_.size());
@@ -261,7 +262,7 @@ class SimProcess {
     }
     j["max_active"] = most;
     j["steps_at_max_active"] = at_most.size();
-    j["step_wall_us_at_max_active"] = {{"p50", percentile(at_most, 0.5)}, {"p90", percentile(at_most, 0.9)}};
+    j["step_wall_us_at_max_active"] = percentiles(std::move(at_most));
     j["advisories_rejected"] = inbox_.rejected();
     j["holds_forced"] = holds_forced_;
     eprosima::fastdds::dds::RequestedDeadlineMissedStatus missed;

@@ -4,7 +4,7 @@
 //     aircraft_agent per aircraft), for the plain policy and for DA+DO,
 //     rounds interleaved; the ratio;
 //  2. the CPU time of the whole distributed run, advisory round-trip
-//     percentiles (clock out -> advisory accepted), the peak RSS and CPU
+//     percentiles (sweep out -> advisory accepted), the peak RSS and CPU
 //     time of the agent processes;
 //  3. the step time with 10, 50, 100 and 200 aircraft processes in the air
 //     at once (synthetic steady:N sector, plain policy).
@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
               " supervisor command's wall time, process starts and DDS discovery included. CPU s = user + system\n"
               " CPU of all the run's processes (2 cores: at most twice the wall time). rtt = advisory round\n"
               " trip seen by airspace_sim. RSS, agent CPU = peak resident set and CPU time of an aircraft_agent\n"
-              " process (median). holds forced = advisories that missed the 60 s lockstep timeout: the aircraft\n"
+              " process (median); rtt, RSS and agent CPU are of the last round. holds forced = advisories that missed the 60 s lockstep timeout: the aircraft\n"
               " held speed, the run went on.\n"
               " found again = live agents airspace_sim had dropped for their DDS lease and then found again.)\n");
   return 0;  // ~TempDir removes the directory
