@@ -3,19 +3,14 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 
 #include "aircraft_agent/agent_process.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
+#include "airspace_sim/util/stop_signal.h"
 #include "doda/nn/model_file.h"
 #include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
-
-namespace {
-std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: stop at the next wake-up
-extern "C" void on_signal(int) { g_stop.store(true); }
-}  // namespace
 
 int main(int argc, char** argv) {
   atc::AgentOptions o;
@@ -38,11 +33,10 @@ int main(int argc, char** argv) {
   app.add_option("--trace", o.trace_path, "Write every observation and decision to this CSV file");
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::atomic<bool>& stop = atc::stop_on_signals(atc::kRunProcessStopGraceS);  // SIGINT/SIGTERM: stop at the next wake-up
   const std::string who = "aircraft_agent " + std::to_string(o.aircraft);
   try {
-    atc::wire::exit_without_goodbye(atc::run_aircraft_agent(o, g_stop));
+    atc::wire::exit_without_goodbye(atc::run_aircraft_agent(o, stop));
   } catch (const atc::ScenarioError& e) {
     atc::log_line(who, e.what());
   } catch (const atc::nn::ModelError& e) {

@@ -32,6 +32,7 @@ add_library(atc_airspace STATIC
   util/mapped_file.cc
   util/log.cc
   util/progress_bar.cc
+  util/stop_signal.cc
   world/world.cc
 )
 target_link_libraries(atc_airspace

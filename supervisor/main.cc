@@ -3,16 +3,11 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 
 #include "airspace_sim/util/log.h"
+#include "airspace_sim/util/stop_signal.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/supervisor.h"
-
-namespace {
-std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: stop every child, write nothing, exit 130
-extern "C" void on_signal(int) { g_stop.store(true); }
-}  // namespace
 
 int main(int argc, char** argv) {
   atc::SupervisorOptions o;
@@ -54,10 +49,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: stop every child, write nothing, exit 130
   try {
-    return atc::run_supervisor(o, g_stop);
+    return atc::run_supervisor(o, stop);
   } catch (const std::exception& e) {
     atc::log_line("supervisor", std::string("error: ") + e.what());
     return 1;

@@ -11,6 +11,7 @@ add_executable(atc_unit_tests
   core/paired_tests_test.cc
   core/scenario_errors_test.cc
   core/spawn_schedule_test.cc
+  core/stop_signal_test.cc
   core/surveillance_test.cc
   core/world_test.cc
   doda/doda_test.cc

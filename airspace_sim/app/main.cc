@@ -3,19 +3,14 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "airspace_sim/app/sim_process.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
+#include "airspace_sim/util/stop_signal.h"
 #include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
-
-namespace {
-std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: finish the step, publish RUN_ABORTED, exit
-extern "C" void on_signal(int) { g_stop.store(true); }
-}  // namespace
 
 int main(int argc, char** argv) {
   atc::SimOptions o;
@@ -41,10 +36,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);
   o.use_roster = !no_roster;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::atomic<bool>& stop = atc::stop_on_signals(atc::kRunProcessStopGraceS);  // SIGINT/SIGTERM: finish the step, publish RUN_ABORTED, exit
   try {
-    atc::wire::exit_without_goodbye(atc::run_airspace_sim(o, g_stop));
+    atc::wire::exit_without_goodbye(atc::run_airspace_sim(o, stop));
   } catch (const atc::ScenarioError& e) {
     atc::log_line("airspace_sim", e.what());
     return 2;

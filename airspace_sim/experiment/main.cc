@@ -6,7 +6,6 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -15,11 +14,7 @@
 #include "airspace_sim/experiment/report.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/atomic_file.h"
-
-namespace {
-std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: finish nothing half-way; rerun to resume
-extern "C" void on_signal(int) { g_stop.store(true); }
-}  // namespace
+#include "airspace_sim/util/stop_signal.h"
 
 int main(int argc, char** argv) {
   std::string file, out;
@@ -36,12 +31,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (out.empty()) out = std::filesystem::path(file).parent_path().string();
   if (out.empty()) out = ".";
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: finish nothing half-way; rerun to resume
   try {
     const atc::ExperimentSpec spec = atc::load_experiment(file);
     const std::vector<atc::Cell> cells = spec.cells();
-    atc::CellRunner runner(spec, out, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency()), g_stop);
+    atc::CellRunner runner(spec, out, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency()), stop);
     int already = 0;
     for (const atc::Cell& c : cells) already += runner.finished(c) ? 1 : 0;
     std::cerr << "atc_experiment " << spec.name << ": " << cells.size() << " cells x " << spec.simulations

@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <thread>
@@ -16,13 +15,11 @@
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/progress_bar.h"
+#include "airspace_sim/util/stop_signal.h"
 #include "doda/catalog/policy_catalog.h"
 #include "idl/wire/qos_profile.h"
 
 namespace {
-
-std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM; workers finish their simulation and stop
-extern "C" void on_signal(int) { g_stop.store(true); }
 
 struct Options {
   atc::ScenarioChoice scenario;
@@ -36,7 +33,7 @@ struct Options {
   bool quiet = false;
 };
 
-int run(const Options& opt) {
+int run(const Options& opt, std::atomic<bool>& stop) {
   // Everything that can be wrong in the input is checked before anything runs.
   const auto sector = std::make_shared<const atc::Sector>(
       atc::apply_overrides(atc::load_scenario(opt.scenario.scenario), opt.scenario.overrides));
@@ -62,14 +59,14 @@ int run(const Options& opt) {
     for (int w = 0; w < jobs; ++w) {
       workers.emplace_back([&] {
         const std::unique_ptr<atc::Policy> instance = factory();
-        for (int i = next++; i < opt.simulations && !g_stop.load(); i = next++) {
+        for (int i = next++; i < opt.simulations && !stop.load(); i = next++) {
           try {
             results[static_cast<std::size_t>(i)] =
                 atc::run_simulation(sector, opt.seed + static_cast<std::uint64_t>(i), i, *instance, config);
             ++done;
           } catch (const std::exception& e) {
             errors[static_cast<std::size_t>(i)] = e.what();
-            g_stop.store(true);
+            stop.store(true);
           }
           bar.advance(1);
         }
@@ -118,10 +115,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   opt.qos = atc::wire::resolve_qos_profile(qos);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::atomic<bool>& stop = atc::stop_on_signals();  // set by SIGINT/SIGTERM; workers finish their simulation and stop
   try {
-    return run(opt);
+    return run(opt, stop);
   } catch (const atc::ScenarioError& e) {
     std::cerr << "atc_run: " << e.what() << "\n";
   } catch (const std::exception& e) {

@@ -4,18 +4,13 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 #include <cstdlib>
 
 #include "airspace_sim/util/log.h"
+#include "airspace_sim/util/stop_signal.h"
 #include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/lan/host_launcher.h"
-
-namespace {
-std::atomic<bool> g_stop{false};  // SIGINT/SIGTERM: stop every process started here, then exit
-extern "C" void on_signal(int) { g_stop.store(true); }
-}  // namespace
 
 int main(int argc, char** argv) {
   atc::LauncherOptions o;
@@ -40,11 +35,10 @@ int main(int argc, char** argv) {
     const char* tmp = std::getenv("TMPDIR");
     o.log_dir = std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/atc-launcher-" + o.host;
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: stop every process started here, then exit
   int code = 1;
   try {
-    code = atc::run_launcher(o, g_stop);
+    code = atc::run_launcher(o, stop);
   } catch (const std::exception& e) {
     atc::log_line("atc_launcher", std::string("error: ") + e.what());
   }

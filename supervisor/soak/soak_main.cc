@@ -28,14 +28,12 @@
 #include "airspace_sim/random/counter_rng.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/log.h"
+#include "airspace_sim/util/stop_signal.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/soak/resource_monitor.h"
 #include "supervisor/supervisor.h"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
 
 using Clock = std::chrono::steady_clock;
 
@@ -220,8 +218,7 @@ int main(int argc, char** argv) {
   o.simulations = 1000000;
   o.stop_after_s = duration_s;
   o.quiet = true;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::atomic<bool>& stop = atc::stop_on_signals();
   std::filesystem::create_directories(o.out_dir);
 
   Faults faults(kinds, every_s, stop_s, loss_pct, loss_s, fault_seed);
@@ -249,7 +246,7 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   });
-  const int code = atc::run_supervisor(o, g_stop, &faults);
+  const int code = atc::run_supervisor(o, stop, &faults);
   faults.heal();
   std::this_thread::sleep_for(std::chrono::seconds(6));  // let departed participants' leases expire
   samples.push_back(atc::sample_process(self, std::chrono::duration<double>(Clock::now() - start).count()));
