@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   app.add_option("--incarnation", o.incarnation, "0 for the first agent of the aircraft, +1 per replacement");
   atc::add_scenario_options(app, o.scenario);
   atc::add_policy_options(app, o.policy);
-  app.add_option("--seed", o.seed, "The simulation's seed (keys every random draw)");
+  atc::add_seed_option(app, o.seed, "The simulation's seed (keys every random draw)");
   app.add_option("--run-id", o.run_id, "Identifier of the simulation on the wire")->required();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");

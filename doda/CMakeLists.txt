@@ -19,7 +19,7 @@ set_source_files_properties(nn/small_matmul.cc PROPERTIES COMPILE_OPTIONS "-ffp-
 target_link_libraries(atc_doda PUBLIC atc_airspace PRIVATE atc_warnings nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(atc_train train/train_main.cc)
-target_link_libraries(atc_train PRIVATE atc_doda CLI11::CLI11 atc_warnings)
+target_link_libraries(atc_train PRIVATE atc_doda atc_cli atc_warnings)
 
 add_executable(atc_decision_bench bench/decision_bench.cc)
 target_link_libraries(atc_decision_bench PRIVATE atc_doda atc_warnings)

@@ -20,11 +20,13 @@ int main(int argc, char** argv) {
   atc::add_scenario_options(app, o.scenario);
   atc::add_policy_options(app, o.policy);
   app.add_option("--sims", o.simulations, "Number of simulations")->check(CLI::Range(1, 1000000));
-  app.add_option("--seed", o.seed, "Seed of the first simulation; simulation i uses seed + i");
+  atc::add_seed_option(app, o.seed, "Seed of the first simulation; simulation i uses seed + i");
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
-  app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
-  app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second")->check(CLI::Range(0.01, 10000.0));
+  auto* realtime = app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
+  app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second")
+      ->check(CLI::Range(0.01, 10000.0))
+      ->needs(realtime);  // lockstep has no time scale: ignoring it would hide a mistake
   app.add_option("--launch-lead", o.launch_lead_s, "Wall seconds an agent is started before its aircraft enters")
       ->check(CLI::Range(0.0, 600.0));
   app.add_option("--max-waiting-agents", o.max_waiting_agents, "Agents started ahead and waiting, at most")

@@ -66,6 +66,7 @@ class Supervisor {
     for (const std::string& b : {sim_binary_, agent_binary_}) {
       if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
     }
+    check_seed_span(o.seed, o.simulations);
     if (o.out_dir.empty()) throw std::invalid_argument("--out: an output directory is required");
     fs::create_directories(o.out_dir);
   }

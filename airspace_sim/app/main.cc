@@ -18,13 +18,14 @@ int main(int argc, char** argv) {
   CLI::App app{"airspace_sim: the world and its radar for one distributed simulation.\n"
                "Publishes atc/radar_sweep, atc/aircraft_state and atc/sim_clock each decision step, applies atc/speed_advisory."};
   atc::add_scenario_options(app, o.scenario);
-  app.add_option("--seed", o.seed, "Simulation seed (spawn schedule, all random draws)");
+  atc::add_seed_option(app, o.seed, "Simulation seed (spawn schedule, all random draws)");
   app.add_option("--run-id", o.run_id, "Identifier of this simulation on the wire")->required();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
-  app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
+  auto* realtime = app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
   app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second (x1, x10, ...)")
-      ->check(CLI::Range(0.01, 10000.0));
+      ->check(CLI::Range(0.01, 10000.0))
+      ->needs(realtime);  // lockstep has no time scale: ignoring it would hide a mistake
   app.add_option("--advisory-timeout", o.advisory_timeout_s, "Lockstep: seconds to wait for an advisory before holding")
       ->check(CLI::PositiveNumber);
   bool no_roster = false;

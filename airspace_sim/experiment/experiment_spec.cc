@@ -1,5 +1,6 @@
 #include "airspace_sim/experiment/experiment_spec.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -83,9 +84,13 @@ ExperimentSpec load_experiment(const std::string& path) {
   r.read(root, "", "profiles", s.profiles);
   r.read(root, "", "policies", s.policies, true);
   r.read(root, "", "simulations", s.simulations);
-  double seed = 1;
+  double seed = 1;  // read as a number; exact as a double up to 2^53
   r.read(root, "", "seed", seed);
-  s.seed = static_cast<std::uint64_t>(seed);
+  if (seed >= 0 && seed <= 9007199254740992.0 && seed == std::floor(seed)) {
+    s.seed = static_cast<std::uint64_t>(seed);
+  } else {
+    r.error(root["seed"], "seed", "must be a whole number in [0, 2^53]");
+  }
   r.read(root, "", "reference", s.reference);
   r.read(root, "", "model", s.policy_options.model_path);
   r.read(root, "", "domain", s.domain);

@@ -1,6 +1,9 @@
 #include "airspace_sim/runner/cli_options.h"
 
+#include <charconv>
+#include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace atc {
 namespace {
@@ -28,6 +31,29 @@ void add_scenario_options(CLI::App& app, ScenarioChoice& c, bool required) {
   app.add_option("--density", c.overrides.density, "Traffic density preset: default (3-6 min), high (2.6-3), low (6-10)");
   app.add_option("--interarrival", c.overrides.interarrival, "Custom inter-arrival interval MIN:MAX in seconds");
   app.add_option("--aircraft", c.overrides.aircraft, "Aircraft per simulation (scenario default: 30)");
+}
+
+CLI::Option* add_seed_option(CLI::App& app, std::uint64_t& seed, const std::string& help, const std::string& name) {
+  const CLI::Validator whole_number(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, ec] = std::from_chars(text.data(), end, v);
+        if (text.empty() || ec != std::errc() || stop != end) {
+          return "a seed is a whole number in [0, 18446744073709551615], got '" + text + "'";
+        }
+        return {};
+      },
+      "UINT64");
+  return app.add_option(name, seed, help)->check(whole_number);
+}
+
+void check_seed_span(std::uint64_t seed, long count, const std::string& seed_option, const std::string& count_option) {
+  if (count > 1 && seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(count - 1)) {
+    throw std::invalid_argument(seed_option + " " + std::to_string(seed) + " with " + count_option + " " +
+                                std::to_string(count) + ": seeds " + seed_option + " + i for i < " + std::to_string(count) +
+                                " would pass 2^64 - 1");
+  }
 }
 
 std::string known_policies() {

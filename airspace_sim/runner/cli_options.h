@@ -4,6 +4,7 @@
 /// supervisor, so one spelling and one check serve all of them.
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,17 @@ struct ScenarioChoice {
 
 void add_scenario_options(CLI::App& app, ScenarioChoice& choice, bool required = true);
 void add_policy_options(CLI::App& app, PolicyOptions& policy, bool required = true);
+
+/// A seed option (`--seed` unless named otherwise): a whole number in
+/// [0, 2^64 - 1]; CLI11 alone would read "-1" as 2^64 - 1.
+CLI::Option* add_seed_option(CLI::App& app, std::uint64_t& seed, const std::string& help,
+                             const std::string& name = "--seed");
+
+/// Simulation i flies seed + i: throws std::invalid_argument if the last
+/// one's seed would pass 2^64 - 1 (it would wrap round to seed 0). The
+/// option names are for the message.
+void check_seed_span(std::uint64_t seed, long count, const std::string& seed_option = "--seed",
+                     const std::string& count_option = "--sims");
 
 /// The policy flags that reproduce `policy` on another command line.
 std::vector<std::string> policy_args(const PolicyOptions& policy);

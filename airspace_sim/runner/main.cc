@@ -35,6 +35,7 @@ struct Options {
 
 int run(const Options& opt, std::atomic<bool>& stop) {
   // Everything that can be wrong in the input is checked before anything runs.
+  atc::check_seed_span(opt.seed, opt.simulations);
   const auto sector = std::make_shared<const atc::Sector>(
       atc::apply_overrides(atc::load_scenario(opt.scenario.scenario), opt.scenario.overrides));
   const atc::PolicyBundle policy = atc::make_policy(opt.policy);
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
   atc::add_scenario_options(app, opt.scenario);
   atc::add_policy_options(app, opt.policy);
   app.add_option("--sims", opt.simulations, "Number of simulations")->check(CLI::Range(1, 1000000));
-  app.add_option("--seed", opt.seed, "Seed of the first simulation; simulation i uses seed + i");
+  atc::add_seed_option(app, opt.seed, "Seed of the first simulation; simulation i uses seed + i");
   app.add_option("--jobs", opt.jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 256));
   app.add_option("--out", opt.out_dir, "Output directory (created; files in it are replaced atomically)")->required();
   std::string qos;

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "doda/nn/model_file.h"
 #include "doda/train/trainer.h"
@@ -33,8 +34,8 @@ int main(int argc, char** argv) {
   app.add_option("--case", c.scenario, "Training case or scenario file (default A)");
   app.add_option("--density", c.density, "Density preset (default, high, low)");
   app.add_option("--episodes", c.episodes, "Episodes to train")->check(CLI::Range(1L, 100000000L));
-  app.add_option("--seed", c.seed, "Seed of weights, shuffles and dropout masks");
-  app.add_option("--episode-seed-base", c.episode_seed_base, "Episode e flies traffic seed base + e");
+  atc::add_seed_option(app, c.seed, "Seed of weights, shuffles and dropout masks");
+  atc::add_seed_option(app, c.episode_seed_base, "Episode e flies traffic seed base + e", "--episode-seed-base");
   app.add_option("--episodes-per-update", c.episodes_per_update, "Episodes of experience per PPO update")
       ->check(CLI::Range(1, 1000));
   app.add_option("--threads", c.threads, "Threads for rollouts and gradients (the weights depend on it)")
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
   c.source_revision = git_revision();
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    atc::check_seed_span(c.episode_seed_base, c.episodes, "--episode-seed-base", "--episodes");
     const atc::train::TrainResult r = atc::train::train(c, [&](const atc::train::TrainProgress& p) {
       if (quiet) return;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

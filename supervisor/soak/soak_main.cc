@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
   app.add_option("--report-every", report_s, "Seconds between report lines")->check(CLI::PositiveNumber);
   app.add_option("--max-rss-slope", max_rss_slope, "Fail above this RSS growth of the supervisor (KB per minute)");
   app.add_flag("--netns", netns, "Run inside a private network namespace with a private /dev/shm (needed for loss faults)");
-  app.add_option("--seed", o.seed, "Seed of the first simulation");
+  atc::add_seed_option(app, o.seed, "Seed of the first simulation");
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, "QoS profile file");
   app.add_option("--out", o.out_dir, "Output directory (results, logs/, soak_report.txt, soak_samples.csv)")->required();

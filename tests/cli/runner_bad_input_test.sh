@@ -46,6 +46,9 @@ expect_failure "unknown density" "--density: unknown density 'extreme'" \
   "$RUN" --case B --density extreme --policy hold --out "$OUT"
 expect_failure "zero simulations" "--sims" "$RUN" --case B --policy hold --sims 0 --out "$OUT"
 expect_failure "not a number" "--sims" "$RUN" --case B --policy hold --sims many --out "$OUT"
+expect_failure "negative seed" "--seed: a seed is a whole number .*got '-1'" "$RUN" --case B --policy hold --seed -1 --out "$OUT"
+expect_failure "seeds past 2^64" "with --sims 3: seeds --seed \+ i for i < 3 would pass 2\^64 - 1" \
+  "$RUN" --case B --policy hold --sims 3 --seed 18446744073709551614 --out "$OUT"
 expect_failure "missing file" "nope.yaml" "$RUN" --case "$TMP/nope.yaml" --policy hold --out "$OUT"
 
 if [ -e "$OUT" ]; then echo "FAIL: $OUT was created by a failing run"; FAILURES=$((FAILURES + 1)); fi

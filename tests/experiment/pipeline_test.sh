@@ -38,6 +38,14 @@ awk -F, 'NR > 1 && ($6 < 0 || $6 > 30 || $9 < 0 || $5 != 3) { bad = 1 } END { ex
   && ok "every score in [0, 30], 3 simulations a cell" || fail "numbers out of range: $(cat "$TMP/full/table.csv")"
 grep -q "da+do" "$TMP/full/comparisons.csv" && ok "paired comparisons written" || fail "no comparisons"
 
+# A bad seed is named with its line before anything runs.
+grid "$TMP/bad_seed" in-process "baseline, hold" 1
+sed -i 's/^seed: 7$/seed: -1/' "$TMP/bad_seed/experiment.yaml"
+"$EXP" "$TMP/bad_seed/experiment.yaml" --quiet --no-plots >"$TMP/bad_seed.out" 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q "experiment.yaml:[0-9]*:[0-9]*: seed: must be a whole number" "$TMP/bad_seed.out" \
+  && [ ! -e "$TMP/bad_seed/cells" ] && ok "seed -1 refused: $(grep -o 'seed: must.*' "$TMP/bad_seed.out")" \
+  || fail "seed -1: exit $code, $(cat "$TMP/bad_seed.out")"
+
 # Interrupt after a couple of cells, then resume.
 grid "$TMP/resumed" in-process "baseline, da+do, hold" 3
 "$EXP" "$TMP/resumed/experiment.yaml" --quiet --no-plots --jobs 1 >"$TMP/kill.out" 2>&1 &

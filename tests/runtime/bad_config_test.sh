@@ -10,6 +10,13 @@ expect() {  # name pattern args...
     || { fail "$name: message"; cat "$TMP/$name.out"; }
   [ ! -e "$TMP/out_$name/logs/sim_0000.log" ] && ok "$name: nothing started" || fail "$name: a simulation was started"
 }
+expect_usage() {  # name pattern args...: refused by the option parser (its own exit codes, 100+)
+  local name=$1 pattern=$2; shift 2
+  "$SUPERVISOR" --domain 105 --out "$TMP/out_$name" "$@" >"$TMP/$name.out" 2>&1; code=$?
+  [ "$code" -ge 100 ] && grep -qE -- "$pattern" "$TMP/$name.out" && [ ! -e "$TMP/out_$name" ] \
+    && ok "$name: $(grep -E -- "$pattern" "$TMP/$name.out" | head -1 | cut -c1-120)" \
+    || { fail "$name: exit $code"; cat "$TMP/$name.out"; }
+}
 printf 'not a model' >"$TMP/bad.model"
 printf '<dds><profiles>' >"$TMP/bad.xml"
 cat >"$TMP/bad.toml" <<'TOML'
@@ -24,6 +31,10 @@ expect bad_model "model file .*bad.model: not a D2MAV-A model file" --case B --p
 expect bad_qos "QoS profile .*bad.xml" --case B --policy hold --qos "$TMP/bad.xml"
 expect missing_qos "QoS profile .*nope.xml: no such file" --case B --policy hold --qos "$TMP/nope.xml"
 expect bad_doda "--doda-m: disturbed states must be in" --case B --policy da+do --doda-m 0
+expect seed_span "--seed 18446744073709551615 with --sims 2: seeds --seed \+ i for i < 2 would pass 2\^64 - 1" --case B --policy hold --sims 2 \
+  --seed 18446744073709551615
+expect_usage negative_seed "--seed: a seed is a whole number in \[0, 18446744073709551615\], got '-1'" --case B --policy hold --seed -1
+expect_usage time_scale_lockstep "--time-scale requires --realtime" --case B --policy hold --time-scale 10
 "$SUPERVISOR" --config "$TMP/bad.toml" --out "$TMP/out_toml" >"$TMP/toml.out" 2>&1; code=$?
 [ "$code" -ne 0 ] && grep -q "simulations" "$TMP/toml.out" && ok "unknown key in a config file is named" || fail "config file key: exit $code"
 for exe in "$SUPERVISOR" "$SIM" "$AGENT" "$RUNNER" "$BUILD/doda/atc_train"; do
