@@ -40,6 +40,8 @@ add_test(NAME cli.runner_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/
          $<TARGET_FILE:atc_run>)
 add_test(NAME cli.runner_repeatable COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_repeatable_test.sh
          $<TARGET_FILE:atc_run>)
+# Tests run two at a time: each DDS test needs a domain of its own.
+add_test(NAME tests.domains_unique COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/domains_unique_test.sh)
 
 # A foreign participant for the tests: spoofed and garbage samples.
 add_executable(atc_rogue runtime/rogue_publisher.cc)

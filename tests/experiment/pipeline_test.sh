@@ -27,7 +27,7 @@ policies: [$3]
 simulations: $4
 seed: 7
 reference: baseline
-domain: 108
+domain: 112
 YAML
 }
 grid "$TMP/full" in-process "baseline, da+do, hold" 3
