@@ -49,6 +49,7 @@ nlohmann::json read_json(const fs::path& p) {
 struct Distributed {
   double wall_s = 0;
   double cpu_s = 0;  // user + system CPU of every process of the run (supervisor and its children)
+  double context_switches = 0;  // voluntary + involuntary, of the same processes
   nlohmann::json sim_stats, agent_stats;
   bool ok = false;
 };
@@ -70,24 +71,33 @@ void stop_if_asked(const TempDir& tmp) {
   std::exit(130);
 }
 
-/// CPU time of every waited-for descendant so far: the supervisor waits for
-/// its children, so a run's whole CPU lands here when system() returns.
-double children_cpu_s() {
+struct Usage {
+  double cpu_s = 0;
+  double context_switches = 0;
+};
+
+/// CPU time and context switches of every waited-for descendant so far: the
+/// supervisor waits for its children, so a whole run lands here when
+/// system() returns.
+Usage children_usage() {
   struct rusage u {};
   ::getrusage(RUSAGE_CHILDREN, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+  return {static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6,
+          static_cast<double>(u.ru_nvcsw + u.ru_nivcsw)};
 }
 
 Distributed run_distributed(const std::string& args, int domain, const fs::path& out) {
   fs::remove_all(out);
   const std::string cmd = atc::build_executable("supervisor/supervisor") + " " + args + " --sims 1 --domain " + std::to_string(domain) +
                           " --sim-stats --quiet --out '" + out.string() + "' >'" + out.string() + ".log' 2>&1";
-  const double cpu0_s = children_cpu_s();
+  const Usage before = children_usage();
   const auto t0 = Clock::now();
   const int rc = std::system(cmd.c_str());
   Distributed d;
   d.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  d.cpu_s = children_cpu_s() - cpu0_s;
+  const Usage after = children_usage();
+  d.cpu_s = after.cpu_s - before.cpu_s;
+  d.context_switches = after.context_switches - before.context_switches;
   d.ok = rc == 0;
   d.sim_stats = read_json(out / "logs" / "sim_0000_stats.json");
   d.agent_stats = read_json(out / "logs" / "sim_0000_agents_stats.json");
@@ -140,10 +150,11 @@ int main(int argc, char** argv) {
 
   std::printf("ATC-DODA runtime: one 30-aircraft simulation of case B, in process vs distributed lockstep "
               "(median of %d interleaved rounds)\n", rounds);
-  std::printf("%-9s %11s %13s %7s %9s | %10s %10s %10s | %12s %12s %12s\n", "policy", "in-proc s", "distributed s",
-              "ratio", "CPU s", "rtt p50 ms", "rtt p90 ms", "rtt p99 ms", "agent RSS MB", "max RSS MB", "agent CPU ms");
+  std::printf("%-9s %11s %13s %7s %9s %12s | %10s %10s %10s | %12s %12s %12s\n", "policy", "in-proc s", "distributed s",
+              "ratio", "CPU s", "switches/adv", "rtt p50 ms", "rtt p90 ms", "rtt p99 ms", "agent RSS MB", "max RSS MB",
+              "agent CPU ms");
   for (const std::string policy : {"baseline", "da+do"}) {
-    std::vector<double> inproc, dist, cpu;
+    std::vector<double> inproc, dist, cpu, switches;
     Distributed last;
     for (int r = 0; r < rounds; ++r) {
       const std::uint64_t seed = 1000 + static_cast<std::uint64_t>(r);
@@ -154,13 +165,15 @@ int main(int argc, char** argv) {
       if (!last.ok) std::fprintf(stderr, "distributed run failed, see %s.log\n", (tmp / policy).c_str());
       dist.push_back(last.wall_s);
       cpu.push_back(last.cpu_s);
+      switches.push_back(last.context_switches / std::max(1.0, last.sim_stats.value("advisories", 0.0)));
     }
     const auto ms = [&](const char* q) { return last.sim_stats.value("/round_trip_us"_json_pointer / q, 0.0) / 1e3; };
     const auto mb = [&](const char* q) {
       return last.agent_stats.value("/agent_peak_rss_kb"_json_pointer / q, 0.0) / 1024.0;
     };
-    std::printf("%-9s %11.3f %13.2f %7.1f %9.2f | %10.2f %10.2f %10.2f | %12.1f %12.1f %12.0f\n", policy.c_str(),
-                median(inproc), median(dist), median(dist) / median(inproc), median(cpu), ms("p50"), ms("p90"), ms("p99"),
+    std::printf("%-9s %11.3f %13.2f %7.1f %9.2f %12.1f | %10.2f %10.2f %10.2f | %12.1f %12.1f %12.0f\n", policy.c_str(),
+                median(inproc), median(dist), median(dist) / median(inproc), median(cpu), median(switches), ms("p50"),
+                ms("p90"), ms("p99"),
                 mb("median"), mb("max"), last.agent_stats.value("/agent_cpu_ms/median"_json_pointer, 0.0));
   }
 
@@ -182,7 +195,8 @@ int main(int argc, char** argv) {
   }
   std::printf("(in-proc = run_simulation in this process, one thread, model loaded beforehand; distributed = the\n"
               " supervisor command's wall time, process starts and DDS discovery included. CPU s = user + system\n"
-              " CPU of all the run's processes (2 cores: at most twice the wall time). rtt = advisory round\n"
+              " CPU of all the run's processes (2 cores: at most twice the wall time); switches/adv = their context\n"
+              " switches (voluntary and involuntary) per advisory the simulator received. rtt = advisory round\n"
               " trip seen by airspace_sim. RSS, agent CPU = peak resident set and CPU time of an aircraft_agent\n"
               " process (median); rtt, RSS and agent CPU are of the last round. holds forced = advisories that missed the 60 s lockstep timeout: the aircraft\n"
               " held speed, the run went on.\n"
