@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: next to this build)");
   app.add_flag("--sim-stats", o.sim_stats, "Each airspace_sim writes round-trip and step-time figures to logs/");
   app.add_flag("--agent-traces", o.agent_traces, "Each agent writes its observations and decisions to logs/");
+  app.add_flag("--record-tracks", o.record_tracks,
+               "Also write tracks.csv (every aircraft's position each step, from the radar sweeps), as atc_run does");
   app.add_flag("--quiet", o.quiet, "No progress bar");
   app.add_option("--hosts", o.hosts,
                  "LAN: place the agents on host launchers (atc_launcher), waiting for this many; 0: all here. "

@@ -25,6 +25,7 @@
 #include "supervisor/launch_plan.h"
 #include "supervisor/result_collector.h"
 #include "supervisor/run_state.h"
+#include "supervisor/track_recorder.h"
 
 namespace atc {
 namespace {
@@ -89,6 +90,10 @@ class Supervisor {
       q.resource_limits().max_samples_per_instance = 1;
     });
     roster_ = node.writer<msg::AgentRoster>();
+    // --record-tracks: the radar sweeps, which carry every aircraft's true
+    // state each step (the profile's reader: reliable, keep-all, and
+    // transient-local, so the sweeps written before the match arrive too).
+    if (o_.record_tracks) sweeps_ = node.reader<msg::RadarSweep>();
     if (o_.hosts > 0 || !o_.sim_host.empty()) {
       launchers_ = std::make_unique<LaunchClient>(node, std::chrono::milliseconds(static_cast<long>(o_.host_timeout_s * 1000)));
       const int wanted = std::max(o_.hosts, 1);
@@ -113,6 +118,7 @@ class Supervisor {
     waiter_.attach(lifecycle_);
     waiter_.attach(separation_);
     waiter_.attach(clock_);
+    if (o_.record_tracks) waiter_.attach(sweeps_);
 
     log(fmt("%d simulations of %s, policy %s, %s, domain %d, QoS %s; logs in %s/logs", o_.simulations,
             sector_->scenario().name.c_str(), o_.policy.name.c_str(),
@@ -238,6 +244,7 @@ class Supervisor {
     LaunchPlan plan(make_spawn_schedule(sector_->scenario(), seed), sector_->decision_interval_s(), o_.launch_lead_s,
                     o_.max_waiting_agents);
     ResultCollector collector(run_id);
+    TrackRecorder tracks(run_id);
     std::map<AircraftId, AgentSlot> agents;
 
     std::vector<std::string> sim_args{sim_binary_};
@@ -272,6 +279,20 @@ class Supervisor {
     std::vector<wire::Received<msg::AircraftLifecycle>> lifecycle;
     std::vector<wire::Received<msg::SeparationEvent>> separation;
     std::vector<wire::Received<msg::SimClock>> clock;
+    // Only the simulator this supervisor started may report events.
+    const auto from_sim = [&](const auto& r) {
+      const bool ok = wire::written_by(r.writer, static_cast<std::uint32_t>(sim.pid()));
+      foreign_ += ok ? 0 : 1;
+      return ok;
+    };
+    const auto take_sweeps = [&] {
+      if (!o_.record_tracks) return;
+      std::vector<wire::Received<msg::RadarSweep>> sweeps;
+      sweeps_.take(sweeps);
+      for (const auto& w : sweeps) {
+        if (from_sim(w)) tracks.on_sweep(w.data);
+      }
+    };
     while (!stop_.load()) {
       lifecycle.clear();
       separation.clear();
@@ -279,12 +300,7 @@ class Supervisor {
       lifecycle_.take(lifecycle);
       separation_.take(separation);
       clock_.take(clock);
-      // Only the simulator this supervisor started may report events.
-      const auto from_sim = [&](const auto& r) {
-        const bool ok = wire::written_by(r.writer, static_cast<std::uint32_t>(sim.pid()));
-        foreign_ += ok ? 0 : 1;
-        return ok;
-      };
+      take_sweeps();
       for (const auto& e : lifecycle) {
         if (from_sim(e)) collector.on_lifecycle(e.data);
       }
@@ -368,6 +384,15 @@ class Supervisor {
       waiter_.wait(std::chrono::milliseconds(20));
     }
 
+    // A sweep may arrive after the final clock (another topic, or a repair):
+    // the simulator keeps resending it until acknowledged, so wait for it.
+    if (o_.record_tracks && collector.finished()) {
+      for (const auto until = Clock::now() + std::chrono::seconds(5);
+           !tracks.missing_steps(collector.step()).empty() && Clock::now() < until && !stop_.load();) {
+        waiter_.wait(std::chrono::milliseconds(20));
+        take_sweeps();
+      }
+    }
     // The result is in hand: the simulator may stop lingering. The agents end
     // by themselves on RUN_FINISHED; stop any that do not.
     if (collector.finished()) sim.signal(SIGTERM);
@@ -385,7 +410,16 @@ class Supervisor {
       log(fmt("simulation %d: airspace_sim %s before the simulation finished", index, sim.status()->describe().c_str()));
       return std::nullopt;
     }
-    return collector.result(index, seed);
+    SimulationResult result = collector.result(index, seed);
+    if (o_.record_tracks) {
+      result.tracks = tracks.points();
+      if (const auto missing = tracks.missing_steps(result.steps); !missing.empty()) {
+        log(fmt("simulation %d: tracks.csv lacks %zu of %lld steps (first: %lld): their radar sweeps did not reach "
+                "the supervisor",
+                index, missing.size(), static_cast<long long>(result.steps), static_cast<long long>(missing.front())));
+      }
+    }
+    return result;
   }
 
   /// Peak RSS and CPU time of every agent process of a simulation, and the simulator's.
@@ -425,6 +459,7 @@ class Supervisor {
   wire::Reader<msg::SeparationEvent> separation_;
   wire::Reader<msg::SimClock> clock_;
   wire::Reader<msg::SpeedAdvisory> advisories_;
+  wire::Reader<msg::RadarSweep> sweeps_;  // with --record-tracks only
   wire::Writer<msg::AgentRoster> roster_;
   std::unique_ptr<LaunchClient> launchers_;  // with --hosts or --sim-host
   wire::Waiter waiter_;

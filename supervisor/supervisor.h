@@ -37,6 +37,7 @@ struct SupervisorOptions {
   std::string agent_binary;
   bool sim_stats = false;          // each airspace_sim writes logs/sim_NNNN_stats.json
   bool agent_traces = false;       // each agent writes logs/sim_NNNN_aircraft_MMM.trace.csv
+  bool record_tracks = false;      // also write tracks.csv, from the radar sweeps (as atc_run --record-tracks)
   bool quiet = false;
   double stop_after_s = 0.0;       // > 0: start no simulation after this much wall time (soak)
   // LAN (host launchers, see supervisor/lan/): 0 hosts runs everything here.

@@ -96,7 +96,15 @@ ExperimentSpec load_experiment(const std::string& path) {
   r.read(root, "", "domain", s.domain);
   std::string trajectories = "false";
   r.read(root, "", "trajectories", trajectories);
+  if (trajectories != "true" && trajectories != "false") {
+    r.error(root["trajectories"], "trajectories", "expected true or false, got '" + trajectories + "'");
+  }
   s.trajectories = trajectories == "true";
+  if (s.trajectories && s.runtime == Runtime::kDistributed) {
+    // The plots are drawn from the in-process cells' tracks; a distributed
+    // cell's equal them (supervisor --record-tracks writes its tracks.csv).
+    r.error(root["trajectories"], "trajectories", "plots are drawn from in-process cells: use runtime: in-process");
+  }
   if (const YAML::Node d = root["doda"]; d && r.expect_map(d, "doda", {"n", "m", "p", "a"})) {
     r.read(d, "doda", "n", s.policy_options.doda.dropout_passes);
     r.read(d, "doda", "m", s.policy_options.doda.disturbed_states);

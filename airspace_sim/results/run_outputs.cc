@@ -150,6 +150,8 @@ void write_run_outputs(const std::string& dir, const Sector& sector, const RunDe
       }
     }
     write_file_atomically(dir + "/tracks.csv", tracks);
+  } else {
+    std::filesystem::remove(dir + "/tracks.csv");  // an earlier run's, which these results would seem to belong to
   }
 
   const RunSummary s = summarize_run(results);

@@ -45,6 +45,11 @@ sed -i 's/^seed: 7$/seed: -1/' "$TMP/bad_seed/experiment.yaml"
 [ "$code" -eq 2 ] && grep -q "experiment.yaml:[0-9]*:[0-9]*: seed: must be a whole number" "$TMP/bad_seed.out" \
   && [ ! -e "$TMP/bad_seed/cells" ] && ok "seed -1 refused: $(grep -o 'seed: must.*' "$TMP/bad_seed.out")" \
   || fail "seed -1: exit $code, $(cat "$TMP/bad_seed.out")"
+echo "trajectories: yes" >>"$TMP/bad_seed/experiment.yaml"
+sed -i 's/^seed: -1$/seed: 7/' "$TMP/bad_seed/experiment.yaml"
+"$EXP" "$TMP/bad_seed/experiment.yaml" --quiet --no-plots >"$TMP/bad_traj.out" 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q "trajectories: expected true or false, got 'yes'" "$TMP/bad_traj.out" \
+  && ok "trajectories: yes refused" || fail "trajectories: yes: exit $code, $(cat "$TMP/bad_traj.out")"
 
 # Interrupt after a couple of cells, then resume.
 grid "$TMP/resumed" in-process "baseline, da+do, hold" 3

@@ -1,23 +1,27 @@
 #!/usr/bin/env bash
 # A 30-aircraft lockstep run of case B with DA+DO and the shipped model
 # completes with one aircraft_agent process per aircraft and equals the
-# in-process runner's result aircraft by aircraft. An observer of
-# atc/aircraft_state sees every aircraft's reports and its instance ended.
+# in-process runner's result aircraft by aircraft, and step by step: the
+# tracks the supervisor records from the radar sweeps equal atc_run's. An
+# observer of atc/aircraft_state sees every aircraft's reports and its
+# instance ended.
 source "$(dirname "$0")/lib.sh"
 DOMAIN=101
 "$BUILD/tests/atc_observer" --domain $DOMAIN --seconds 200 >"$TMP/observer.out" 2>&1 &
 OBS=$!
 STARTED_PIDS+=("$OBS")
-"$SUPERVISOR" --case B --policy da+do --sims 1 --seed 3 --domain $DOMAIN --out "$TMP/dist" --quiet >"$TMP/sup.out" 2>&1 \
+"$SUPERVISOR" --case B --policy da+do --sims 1 --seed 3 --domain $DOMAIN --record-tracks --out "$TMP/dist" --quiet >"$TMP/sup.out" 2>&1 \
   || { fail "supervisor exit $?"; cat "$TMP/sup.out"; }
-"$RUNNER" --case B --policy da+do --sims 1 --seed 3 --out "$TMP/inproc" --quiet >/dev/null || fail "atc_run failed"
-for f in simulations.csv aircraft.csv separation_violations.log; do
+"$RUNNER" --case B --policy da+do --sims 1 --seed 3 --record-tracks --out "$TMP/inproc" --quiet >/dev/null || fail "atc_run failed"
+for f in simulations.csv aircraft.csv separation_violations.log tracks.csv; do
   if diff <(body "$TMP/dist/$f") <(body "$TMP/inproc/$f") >"$TMP/diff"; then ok "$f equal"; else fail "$f differs:"; head "$TMP/diff"; fi
 done
 agents=$(grep -c 'started (pid' "$TMP/dist/logs/sim_0000_agents.log")
 pids=$(grep -o 'started (pid [0-9]*' "$TMP/dist/logs/sim_0000_agents.log" | sort -u | wc -l)
 aircraft=$(body "$TMP/dist/aircraft.csv" | tail -n +2 | wc -l)
 [ "$aircraft" -eq 30 ] && ok "30 aircraft flown" || fail "$aircraft aircraft flown"
+points=$(body "$TMP/dist/tracks.csv" | tail -n +2 | wc -l)
+[ "$points" -gt 1000 ] && ok "tracks.csv: $points points (aircraft x steps)" || fail "tracks.csv: $points points"
 [ "$agents" -eq 30 ] && [ "$pids" -eq 30 ] && ok "30 agent processes, 30 distinct pids" || fail "$agents agent starts, $pids pids"
 grep -q "agent processes started: 30 (replacements: 0)" "$TMP/sup.out" && ok "supervisor counted 30" || fail "supervisor count: $(grep 'agent processes' "$TMP/sup.out")"
 wait "$OBS" && grep -qE "^observer: aircraft 30, ended 30, reports ([3-9][0-9]|[0-9]{3,})," "$TMP/observer.out" \

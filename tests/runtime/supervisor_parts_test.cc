@@ -13,7 +13,9 @@
 #include "supervisor/lan/host_directory.h"
 #include "supervisor/launch_plan.h"
 #include "supervisor/result_collector.h"
+#include "supervisor/track_recorder.h"
 #include "../core/test_sectors.h"
+#include "../idl/sweeps.h"
 
 namespace atc {
 namespace {
@@ -93,6 +95,51 @@ TEST(ResultCollector, EventsFromTheWireRebuildTheInProcessResult) {
   }
   ASSERT_EQ(wire_result.violations.size(), direct.violations.size());
   EXPECT_EQ(wire_result.violations[0].loss.position_a_m, direct.violations[0].loss.position_a_m);
+}
+
+// The sweeps airspace_sim would publish for a world flown by the hold
+// policy give the tracks the in-process runner records, point for point;
+// sweeps of another run, the run's last sweep and a repeated sweep change
+// nothing, and a step whose sweep never came is named.
+TEST(TrackRecorder, SweepsFromTheWireRebuildTheInProcessTracks) {
+  auto sector = testing::shipped("B");
+  HoldPolicy hold;
+  EpisodeConfig config;
+  config.record_tracks = true;
+  const SimulationResult direct = run_simulation(sector, 11, 0, hold, config);
+  ASSERT_GT(direct.tracks.size(), 100u);
+
+  TrackRecorder recorder(5);
+  World world(sector, 11);
+  while (!world.finished()) {
+    const msg::RadarSweep sweep = wire::to_sweep(world.step(), world.truth_reports(), *sector, 5);
+    EXPECT_TRUE(recorder.on_sweep(sweep));
+    if (world.step() == 3) {
+      EXPECT_TRUE(recorder.on_sweep(sweep));  // a repair delivers it again
+    }
+    EXPECT_FALSE(recorder.on_sweep(wire::to_sweep(world.step(), world.truth_reports(), *sector, 6)));  // another run
+    world.advance();  // hold: no advisory to apply
+  }
+  msg::RadarSweep last = wire::to_sweep(world.step(), {}, *sector, 5);
+  last.phase(msg::RunPhase::RUN_FINISHED);
+  EXPECT_FALSE(recorder.on_sweep(last));
+  EXPECT_TRUE(recorder.missing_steps(direct.steps).empty());
+
+  const std::vector<TrackPoint> wire_tracks = recorder.points();
+  ASSERT_EQ(wire_tracks.size(), direct.tracks.size());
+  for (std::size_t i = 0; i < direct.tracks.size(); ++i) {
+    EXPECT_EQ(wire_tracks[i].step, direct.tracks[i].step);
+    EXPECT_EQ(wire_tracks[i].id, direct.tracks[i].id);
+    EXPECT_EQ(wire_tracks[i].route, direct.tracks[i].route);
+    EXPECT_EQ(wire_tracks[i].x_m, direct.tracks[i].x_m);  // bit-equal
+    EXPECT_EQ(wire_tracks[i].y_m, direct.tracks[i].y_m);
+    EXPECT_EQ(wire_tracks[i].tas_mps, direct.tracks[i].tas_mps);
+  }
+
+  TrackRecorder gappy(5);
+  for (std::int64_t k : {0, 1, 3, 4}) gappy.on_sweep(testing::sweep_of(2, 5, k));
+  EXPECT_EQ(gappy.missing_steps(6), (std::vector<std::int64_t>{2, 5}));
+  EXPECT_EQ(gappy.points().size(), 8u);
 }
 
 TEST(ChildProcess, ReportsExitCodesAndSignalsAndStopsByPid) {
