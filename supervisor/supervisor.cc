@@ -159,11 +159,10 @@ class Supervisor {
     const RunDescription run{"supervisor (distributed, " + std::string(o_.realtime ? "real time" : "lockstep") + ")",
                              o_.policy.name, policy_.details, describe(surveillance_) + " (QoS " + o_.qos + ")",
                              o_.seed, static_cast<int>(results.size())};
-    write_run_outputs(o_.out_dir, *sector_, run, results);
+    const std::string files = write_run_outputs(o_.out_dir, *sector_, run, results);
     std::printf("%s", format_summary(*sector_, run, summarize_run(results)).c_str());
     std::printf("agent processes started: %ld (replacements: %ld)\n", agents_started_, replacements_);
-    std::printf("results: %s/ (summary.json, simulations.csv, aircraft.csv, separation_violations.log); logs: %s/logs/\n",
-                o_.out_dir.c_str(), o_.out_dir.c_str());
+    std::printf("results: %s/ (%s); logs: %s/logs/\n", o_.out_dir.c_str(), files.c_str(), o_.out_dir.c_str());
     return 0;
   }
 

@@ -115,8 +115,8 @@ std::string format_violation_log(const Sector& sector, const RunDescription& run
   return log;
 }
 
-void write_run_outputs(const std::string& dir, const Sector& sector, const RunDescription& run,
-                       std::span<const SimulationResult> results) {
+std::string write_run_outputs(const std::string& dir, const Sector& sector, const RunDescription& run,
+                              std::span<const SimulationResult> results) {
   std::filesystem::create_directories(dir);
   const std::string h = header(sector, run);
 
@@ -184,6 +184,8 @@ void write_run_outputs(const std::string& dir, const Sector& sector, const RunDe
                  {"samples_rejected", s.total_samples_rejected}};
   write_file_atomically(dir + "/summary.json", j.dump(2) + "\n");
   write_file_atomically(dir + "/summary.txt", format_summary(sector, run, s));
+  return std::string("summary.json, summary.txt, simulations.csv, aircraft.csv, separation_violations.log") +
+         (have_tracks ? ", tracks.csv" : "");
 }
 
 }  // namespace atc

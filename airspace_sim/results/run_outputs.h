@@ -50,9 +50,11 @@ std::string format_summary(const Sector& sector, const RunDescription& run, cons
 
 /// Writes simulations.csv, aircraft.csv, separation_violations.log,
 /// summary.json, summary.txt (and tracks.csv when tracks were recorded) into
-/// `dir`, creating it. Throws std::runtime_error naming the file on failure.
-void write_run_outputs(const std::string& dir, const Sector& sector, const RunDescription& run,
-                       std::span<const SimulationResult> results);
+/// `dir`, creating it, and returns the names of the files written ("summary.json,
+/// ..."), for the line that tells the user. Throws std::runtime_error naming
+/// the file on failure.
+std::string write_run_outputs(const std::string& dir, const Sector& sector, const RunDescription& run,
+                              std::span<const SimulationResult> results);
 
 /// The separation-violation log lines of `results` (header included).
 std::string format_violation_log(const Sector& sector, const RunDescription& run,

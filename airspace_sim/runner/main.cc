@@ -86,10 +86,9 @@ int run(const Options& opt, std::atomic<bool>& stop) {
               << " simulations; nothing written\n";
     return 130;
   }
-  atc::write_run_outputs(opt.out_dir, *sector, run, results);
+  const std::string files = atc::write_run_outputs(opt.out_dir, *sector, run, results);
   std::cout << atc::format_summary(*sector, run, atc::summarize_run(results));
-  std::cout << "results: " << opt.out_dir << "/ (summary.json, simulations.csv, aircraft.csv, "
-               "separation_violations.log)\n";
+  std::cout << "results: " << opt.out_dir << "/ (" << files << ")\n";
   return 0;
 }
 
