@@ -128,6 +128,7 @@ class SimProcess {
                              : std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.advisory_timeout_s)));
     std::vector<Received<msg::SpeedAdvisory>> got;
     std::vector<Received<msg::AgentRoster>> roster;
+    timed_.clear();
     while (!stop_.load()) {
       roster.clear();
       roster_.take(roster);
@@ -142,12 +143,15 @@ class SimProcess {
       advisories_.take(got);
       for (const auto& g : got) {
         const std::string why = inbox_.offer(g.data, wire::guid_process_id16(g.writer));
-        if (!why.empty()) {
-          log_rejection(g.data, why);
-        } else if (inbox_.advisory(g.data.aircraft_id()) != nullptr) {
-          round_trip_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
-          decide_us_.push_back(g.data.decide_us());
-        }
+        if (!why.empty()) log_rejection(g.data, why);
+      }
+      // Timed when usable: an advisory that waited for its agent's roster
+      // entry is accepted with the roster, not when it arrived.
+      for (AircraftId id : active_) {
+        const msg::SpeedAdvisory* a = inbox_.advisory(id);
+        if (a == nullptr || !timed_.insert(id).second) continue;
+        round_trip_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+        decide_us_.push_back(a->decide_us());
       }
       if (!o_.realtime && inbox_.complete()) return;
       const auto now = Clock::now();
@@ -270,6 +274,11 @@ class SimProcess {
     j["deadline_misses"] = missed.total_count;
     j["peers_dropped"] = node_.peers_dropped();
     j["peers_found_again"] = node_.peers_found_again();
+    // Every step, for plots of step time against traffic: aircraft in the
+    // air and wall time, step 0 first (rounded to the microsecond).
+    std::vector<long long> wall_us(step_wall_us_.size());
+    for (std::size_t i = 0; i < wall_us.size(); ++i) wall_us[i] = std::llround(step_wall_us_[i]);
+    j["per_step"] = {{"active", step_active_}, {"wall_us", wall_us}};
     write_file_atomically(o_.stats_path, j.dump(2) + "\n");
   }
 
@@ -294,6 +303,7 @@ class SimProcess {
   std::vector<double> round_trip_us_;
   std::vector<double> decide_us_;  // decide_us of the same accepted advisories
   std::vector<double> step_wall_us_;
+  std::set<AircraftId> timed_;  // aircraft whose advisory of this step has its round trip recorded
   std::vector<int> step_active_;
 };
 
