@@ -63,12 +63,31 @@ int ResultCollector::ended_count() const { return static_cast<int>(aircraft_.siz
 
 bool ResultCollector::finished() const { return final_ && active_count() == 0; }
 
+bool ResultCollector::on_sweep(const msg::RadarSweep& s) {
+  if (s.run_id() != run_id_ || s.phase() != msg::RunPhase::RUN_STEP || s.step() < 0) return false;
+  std::vector<TrackPoint>& points = tracks_by_step_[s.step()];
+  points.clear();
+  for (const msg::AircraftState& r : s.reports()) {
+    points.push_back({r.step(), r.aircraft_id(), r.route_index(), r.x_m(), r.y_m(), r.tas_mps()});
+  }
+  return true;
+}
+
+std::vector<std::int64_t> ResultCollector::missing_sweeps() const {
+  std::vector<std::int64_t> missing;
+  for (std::int64_t k = 0; k < step_; ++k) {
+    if (!tracks_by_step_.contains(k)) missing.push_back(k);
+  }
+  return missing;
+}
+
 SimulationResult ResultCollector::result(int index, std::uint64_t seed) const {
   std::vector<AircraftOutcome> outcomes;
   for (const auto& [id, o] : aircraft_) outcomes.push_back(o);
   SimulationResult r = summarize(std::move(outcomes), violations_, index, seed, step_, t_s_);
   r.reports_lost = reports_lost_;
   r.samples_rejected = advisories_rejected_;
+  for (const auto& [step, points] : tracks_by_step_) r.tracks.insert(r.tracks.end(), points.begin(), points.end());
   return r;
 }
 

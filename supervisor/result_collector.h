@@ -4,13 +4,19 @@
 /// give each aircraft's spawn, end and outcome, separation events the
 /// violations, the final clock the steps and end time. summarize() turns
 /// them into the same SimulationResult the in-process runner computes.
+/// Radar sweeps, if fed, give its tracks as the runner records them with
+/// --record-tracks: one point per aircraft in the air at each step, before
+/// that step's advisories move it (the sweeps carry the truth: a QoS
+/// profile's noise is applied by each agent's own reader).
 
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "airspace_sim/episode/simulation_result.h"
 #include "atc_msg/aircraft_lifecycle.h"
+#include "atc_msg/radar_sweep.h"
 #include "atc_msg/separation_event.h"
 #include "atc_msg/sim_clock.h"
 
@@ -24,6 +30,9 @@ class ResultCollector final {
   bool on_lifecycle(const msg::AircraftLifecycle& e);
   bool on_separation(const msg::SeparationEvent& e);
   bool on_clock(const msg::SimClock& c);
+  /// Keeps a step's reports as track points; also false for the run's last
+  /// sweep (no reports). A sweep received twice (a repair) counts once.
+  bool on_sweep(const msg::RadarSweep& s);
 
   /// The final clock has come and every spawned aircraft has ended.
   bool finished() const;
@@ -36,6 +45,12 @@ class ResultCollector final {
   std::int64_t step() const { return step_; }
   double t_s() const { return t_s_; }
 
+  /// The steps before the last clock's whose sweep has not come (only
+  /// meaningful when sweeps are fed).
+  std::vector<std::int64_t> missing_sweeps() const;
+
+  /// Tracks, if sweeps were fed: by step, then in the sweep's order
+  /// (ascending aircraft id, the order the in-process runner records).
   SimulationResult result(int index, std::uint64_t seed) const;
 
  private:
@@ -46,6 +61,7 @@ class ResultCollector final {
   double t_s_ = 0.0;
   std::int64_t reports_lost_ = 0;
   std::int64_t advisories_rejected_ = 0;
+  std::map<std::int64_t, std::vector<TrackPoint>> tracks_by_step_;
   bool final_ = false;
   bool aborted_ = false;
 };

@@ -25,7 +25,6 @@
 #include "supervisor/launch_plan.h"
 #include "supervisor/result_collector.h"
 #include "supervisor/run_state.h"
-#include "supervisor/track_recorder.h"
 
 namespace atc {
 namespace {
@@ -243,7 +242,6 @@ class Supervisor {
     LaunchPlan plan(make_spawn_schedule(sector_->scenario(), seed), sector_->decision_interval_s(), o_.launch_lead_s,
                     o_.max_waiting_agents);
     ResultCollector collector(run_id);
-    TrackRecorder tracks(run_id);
     std::map<AircraftId, AgentSlot> agents;
 
     std::vector<std::string> sim_args{sim_binary_};
@@ -289,7 +287,7 @@ class Supervisor {
       std::vector<wire::Received<msg::RadarSweep>> sweeps;
       sweeps_.take(sweeps);
       for (const auto& w : sweeps) {
-        if (from_sim(w)) tracks.on_sweep(w.data);
+        if (from_sim(w)) collector.on_sweep(w.data);
       }
     };
     while (!stop_.load()) {
@@ -387,7 +385,7 @@ class Supervisor {
     // the simulator keeps resending it until acknowledged, so wait for it.
     if (o_.record_tracks && collector.finished()) {
       for (const auto until = Clock::now() + std::chrono::seconds(5);
-           !tracks.missing_steps(collector.step()).empty() && Clock::now() < until && !stop_.load();) {
+           !collector.missing_sweeps().empty() && Clock::now() < until && !stop_.load();) {
         waiter_.wait(std::chrono::milliseconds(20));
         take_sweeps();
       }
@@ -411,8 +409,7 @@ class Supervisor {
     }
     SimulationResult result = collector.result(index, seed);
     if (o_.record_tracks) {
-      result.tracks = tracks.points();
-      if (const auto missing = tracks.missing_steps(result.steps); !missing.empty()) {
+      if (const auto missing = collector.missing_sweeps(); !missing.empty()) {
         log(fmt("simulation %d: tracks.csv lacks %zu of %lld steps (first: %lld): their radar sweeps did not reach "
                 "the supervisor",
                 index, missing.size(), static_cast<long long>(result.steps), static_cast<long long>(missing.front())));

@@ -13,7 +13,6 @@
 #include "supervisor/lan/host_directory.h"
 #include "supervisor/launch_plan.h"
 #include "supervisor/result_collector.h"
-#include "supervisor/track_recorder.h"
 #include "../core/test_sectors.h"
 #include "../idl/sweeps.h"
 
@@ -101,7 +100,7 @@ TEST(ResultCollector, EventsFromTheWireRebuildTheInProcessResult) {
 // policy give the tracks the in-process runner records, point for point;
 // sweeps of another run, the run's last sweep and a repeated sweep change
 // nothing, and a step whose sweep never came is named.
-TEST(TrackRecorder, SweepsFromTheWireRebuildTheInProcessTracks) {
+TEST(ResultCollector, SweepsFromTheWireRebuildTheInProcessTracks) {
   auto sector = testing::shipped("B");
   HoldPolicy hold;
   EpisodeConfig config;
@@ -109,7 +108,7 @@ TEST(TrackRecorder, SweepsFromTheWireRebuildTheInProcessTracks) {
   const SimulationResult direct = run_simulation(sector, 11, 0, hold, config);
   ASSERT_GT(direct.tracks.size(), 100u);
 
-  TrackRecorder recorder(5);
+  ResultCollector recorder(5);
   World world(sector, 11);
   while (!world.finished()) {
     const msg::RadarSweep sweep = wire::to_sweep(world.step(), world.truth_reports(), *sector, 5);
@@ -123,9 +122,14 @@ TEST(TrackRecorder, SweepsFromTheWireRebuildTheInProcessTracks) {
   msg::RadarSweep last = wire::to_sweep(world.step(), {}, *sector, 5);
   last.phase(msg::RunPhase::RUN_FINISHED);
   EXPECT_FALSE(recorder.on_sweep(last));
-  EXPECT_TRUE(recorder.missing_steps(direct.steps).empty());
+  msg::SimClock final_clock;
+  final_clock.run_id(5);
+  final_clock.step(world.step());
+  final_clock.phase(msg::RunPhase::RUN_FINISHED);
+  recorder.on_clock(final_clock);
+  EXPECT_TRUE(recorder.missing_sweeps().empty());
 
-  const std::vector<TrackPoint> wire_tracks = recorder.points();
+  const std::vector<TrackPoint> wire_tracks = recorder.result(0, 11).tracks;
   ASSERT_EQ(wire_tracks.size(), direct.tracks.size());
   for (std::size_t i = 0; i < direct.tracks.size(); ++i) {
     EXPECT_EQ(wire_tracks[i].step, direct.tracks[i].step);
@@ -136,10 +140,12 @@ TEST(TrackRecorder, SweepsFromTheWireRebuildTheInProcessTracks) {
     EXPECT_EQ(wire_tracks[i].tas_mps, direct.tracks[i].tas_mps);
   }
 
-  TrackRecorder gappy(5);
+  ResultCollector gappy(5);
   for (std::int64_t k : {0, 1, 3, 4}) gappy.on_sweep(testing::sweep_of(2, 5, k));
-  EXPECT_EQ(gappy.missing_steps(6), (std::vector<std::int64_t>{2, 5}));
-  EXPECT_EQ(gappy.points().size(), 8u);
+  final_clock.step(6);
+  gappy.on_clock(final_clock);
+  EXPECT_EQ(gappy.missing_sweeps(), (std::vector<std::int64_t>{2, 5}));
+  EXPECT_EQ(gappy.result(0, 11).tracks.size(), 8u);
 }
 
 TEST(ChildProcess, ReportsExitCodesAndSignalsAndStopsByPid) {
