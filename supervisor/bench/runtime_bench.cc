@@ -15,7 +15,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <csignal>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +27,7 @@
 
 #include "airspace_sim/episode/episode.h"
 #include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/util/stop_signal.h"
 #include "doda/catalog/policy_catalog.h"
 #include "supervisor/child_process.h"
 
@@ -54,18 +55,15 @@ struct Distributed {
   bool ok = false;
 };
 
-// SIGINT/SIGTERM: the running supervisor gets the signal too (same process
-// group) and stops its run; the benchmark then removes its temp directory.
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
-
 struct TempDir {
   fs::path path;
   ~TempDir() { fs::remove_all(path); }
 };
 
-void stop_if_asked(const TempDir& tmp) {
-  if (g_stop == 0) return;
+// SIGINT/SIGTERM: the running supervisor gets the signal too (same process
+// group) and stops its run; the benchmark then removes its temp directory.
+void stop_if_asked(const std::atomic<bool>& stop, const TempDir& tmp) {
+  if (!stop.load()) return;
   std::fprintf(stderr, "runtime_bench: stopped; removed %s\n", tmp.path.c_str());
   fs::remove_all(tmp.path);
   std::exit(130);
@@ -133,8 +131,7 @@ int main(int argc, char** argv) {
   app.add_option("--keep-logs", keep_logs, "Copy every run's results and logs into this directory");
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured, also in a file
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const std::atomic<bool>& stop = atc::stop_on_signals();
   const TempDir tmp_dir{fs::temp_directory_path() / ("atc_runtime_bench_" + std::to_string(::getpid()))};
   const fs::path& tmp = tmp_dir.path;
   fs::create_directories(tmp);
@@ -160,7 +157,7 @@ int main(int argc, char** argv) {
       const std::uint64_t seed = 1000 + static_cast<std::uint64_t>(r);
       inproc.push_back(in_process_s(policy, seed));
       last = run_distributed("--case B --policy " + policy + " --seed " + std::to_string(seed), domain, tmp / policy);
-      stop_if_asked(tmp_dir);
+      stop_if_asked(stop, tmp_dir);
       keep(tmp / policy);
       if (!last.ok) std::fprintf(stderr, "distributed run failed, see %s.log\n", (tmp / policy).c_str());
       dist.push_back(last.wall_s);
@@ -185,7 +182,7 @@ int main(int argc, char** argv) {
                                               ":180 --policy baseline --seed 1 --launch-lead 5 --max-waiting-agents " +
                                               std::to_string(n),
                                           domain, tmp / ("steady_" + std::to_string(n)));
-    stop_if_asked(tmp_dir);
+    stop_if_asked(stop, tmp_dir);
     keep(tmp / ("steady_" + std::to_string(n)));
     const auto& at = d.sim_stats.value("step_wall_us_at_max_active", nlohmann::json::object());
     std::printf("%-8d %10d %16.2f %16.2f %14.1f %9.1f %12.1f %12d %12d%s\n", n, d.sim_stats.value("max_active", 0),
