@@ -48,6 +48,7 @@ class ResultCollector final {
   /// The steps before the last clock's whose sweep has not come (only
   /// meaningful when sweeps are fed).
   std::vector<std::int64_t> missing_sweeps() const;
+  bool has_sweeps() const { return !tracks_by_step_.empty(); }
 
   /// Tracks, if sweeps were fed: by step, then in the sweep's order
   /// (ascending aircraft id, the order the in-process runner records).

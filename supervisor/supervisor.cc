@@ -282,6 +282,19 @@ class Supervisor {
       foreign_ += ok ? 0 : 1;
       return ok;
     };
+    // --record-tracks in lockstep: no agent starts before the first sweep
+    // has arrived here. The simulator keeps only its last 8 sweeps for a
+    // reader that matches late, and it cannot pass step 0 without agents; a
+    // reader that matched after 9 steps (seen on a LAN with 5% loss) missed
+    // steps 0-8. Not for ever: after 30 s agents start and a gap is logged.
+    bool sweep_wait_logged = false;
+    const auto holding_agents_for_sweeps = [&] {
+      if (!o_.record_tracks || o_.realtime || collector.has_sweeps()) return false;
+      if (Clock::now() - start < std::chrono::seconds(30)) return true;
+      if (!sweep_wait_logged) log(fmt("simulation %d: no radar sweep after 30 s; agents start, tracks.csv may lack steps", index));
+      sweep_wait_logged = true;
+      return false;
+    };
     const auto take_sweeps = [&] {
       if (!o_.record_tracks) return;
       std::vector<wire::Received<msg::RadarSweep>> sweeps;
@@ -321,7 +334,7 @@ class Supervisor {
         for (const std::string& h : launchers_->pump()) log(fmt("simulation %d: host %s lost (silent for %g s)", index, h.c_str(), o_.host_timeout_s));
       }
       try {
-        if (sim.running()) {
+        if (sim.running() && !holding_agents_for_sweeps()) {
           for (AircraftId id : plan.due(collector.t_s(), waiting)) launch_agent(id, 0, seed, run_id, stem + "_agents.log", agents, sim.pid());
         }
         for (auto& [id, slot] : agents) list_if_started(id, run_id, slot);
