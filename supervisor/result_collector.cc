@@ -67,9 +67,7 @@ bool ResultCollector::on_sweep(const msg::RadarSweep& s) {
   if (s.run_id() != run_id_ || s.phase() != msg::RunPhase::RUN_STEP || s.step() < 0) return false;
   std::vector<TrackPoint>& points = tracks_by_step_[s.step()];
   points.clear();
-  for (const msg::AircraftState& r : s.reports()) {
-    points.push_back({r.step(), r.aircraft_id(), r.route_index(), r.x_m(), r.y_m(), r.tas_mps()});
-  }
+  for (const msg::AircraftState& r : s.reports()) points.push_back(track_point(wire::from_msg(r)));
   return true;
 }
 

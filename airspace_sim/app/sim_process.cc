@@ -128,7 +128,7 @@ class SimProcess {
                              : std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.advisory_timeout_s)));
     std::vector<Received<msg::SpeedAdvisory>> got;
     std::vector<Received<msg::AgentRoster>> roster;
-    timed_.clear();
+    std::set<AircraftId> timed;  // aircraft whose advisory of this step has its round trip recorded
     while (!stop_.load()) {
       roster.clear();
       roster_.take(roster);
@@ -149,7 +149,7 @@ class SimProcess {
       // entry is accepted with the roster, not when it arrived.
       for (AircraftId id : active_) {
         const msg::SpeedAdvisory* a = inbox_.advisory(id);
-        if (a == nullptr || !timed_.insert(id).second) continue;
+        if (a == nullptr || !timed.insert(id).second) continue;
         round_trip_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
         decide_us_.push_back(a->decide_us());
       }
@@ -303,7 +303,6 @@ class SimProcess {
   std::vector<double> round_trip_us_;
   std::vector<double> decide_us_;  // decide_us of the same accepted advisories
   std::vector<double> step_wall_us_;
-  std::set<AircraftId> timed_;  // aircraft whose advisory of this step has its round trip recorded
   std::vector<int> step_active_;
 };
 

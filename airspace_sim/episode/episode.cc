@@ -29,7 +29,7 @@ SimulationResult run_simulation(std::shared_ptr<const Sector> sector, std::uint6
       if (observer) observer->on_decision(ctx, d);
       world.apply(own.id, d.action);
       if (config.record_tracks) {
-        tracks.push_back({own.step, own.id, own.route, own.position_m.x(), own.position_m.y(), own.tas_mps});
+        tracks.push_back(track_point(own));
       }
     }
     StepEvents events = world.advance();

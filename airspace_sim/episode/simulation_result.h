@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "airspace_sim/surveillance/track_report.h"
 #include "airspace_sim/traffic/aircraft.h"
 #include "airspace_sim/world/world.h"
 
@@ -30,6 +31,12 @@ struct TrackPoint {
   double y_m = 0.0;
   double tas_mps = 0.0;
 };
+
+/// The point of one radar report: the runner records the truth's, the
+/// supervisor the radar sweeps' (the same reports, from the wire).
+inline TrackPoint track_point(const TrackReport& r) {
+  return {r.step, r.id, r.route, r.position_m.x(), r.position_m.y(), r.tas_mps};
+}
 
 struct SimulationResult {
   int index = 0;              // position in the run

@@ -119,6 +119,11 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
                               std::span<const SimulationResult> results) {
   std::filesystem::create_directories(dir);
   const std::string h = header(sector, run);
+  std::string written;  // "summary.json, ...": the names, in the order written
+  const auto write = [&](const std::string& name, const std::string& text) {
+    write_file_atomically(dir + "/" + name, text);
+    written += (written.empty() ? "" : ", ") + name;
+  };
 
   std::string sims = h + "sim,seed,aircraft,score,lost_separation,los_events,speed_changes,holds_forced,"
                          "mean_flight_time_s,end_t_s,steps,reports_lost\n";
@@ -136,9 +141,9 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
     }
     have_tracks = have_tracks || !r.tracks.empty();
   }
-  write_file_atomically(dir + "/simulations.csv", sims);
-  write_file_atomically(dir + "/aircraft.csv", aircraft);
-  write_file_atomically(dir + "/separation_violations.log", format_violation_log(sector, run, results));
+  write("simulations.csv", sims);
+  write("aircraft.csv", aircraft);
+  write("separation_violations.log", format_violation_log(sector, run, results));
   if (have_tracks) {
     std::string tracks = h + "sim,step,aircraft,route,x_nm,y_nm,lat_deg,lon_deg,tas_kts\n";
     for (const SimulationResult& r : results) {
@@ -149,7 +154,7 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
                       units::mps_to_kts(p.tas_mps));
       }
     }
-    write_file_atomically(dir + "/tracks.csv", tracks);
+    write("tracks.csv", tracks);
   } else {
     std::filesystem::remove(dir + "/tracks.csv");  // an earlier run's, which these results would seem to belong to
   }
@@ -182,10 +187,9 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
                  {"los_events", s.total_los_events},
                  {"speed_changes", s.total_speed_changes},
                  {"samples_rejected", s.total_samples_rejected}};
-  write_file_atomically(dir + "/summary.json", j.dump(2) + "\n");
-  write_file_atomically(dir + "/summary.txt", format_summary(sector, run, s));
-  return std::string("summary.json, summary.txt, simulations.csv, aircraft.csv, separation_violations.log") +
-         (have_tracks ? ", tracks.csv" : "");
+  write("summary.json", j.dump(2) + "\n");
+  write("summary.txt", format_summary(sector, run, s));
+  return written;
 }
 
 }  // namespace atc
