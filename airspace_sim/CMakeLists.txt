@@ -30,6 +30,7 @@ add_library(atc_airspace STATIC
   traffic/performance.cc
   util/atomic_file.cc
   util/mapped_file.cc
+  util/output_dir.cc
   util/log.cc
   util/progress_bar.cc
   util/stop_signal.cc

@@ -18,6 +18,7 @@
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/log.h"
+#include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/progress_bar.h"
 #include "idl/wire/node.h"
 #include "supervisor/child_process.h"
@@ -67,8 +68,7 @@ class Supervisor {
       if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
     }
     check_seed_span(o.seed, o.simulations);
-    if (o.out_dir.empty()) throw std::invalid_argument("--out: an output directory is required");
-    fs::create_directories(o.out_dir);
+    prepare_output_dir(o.out_dir, "--out");
   }
 
   int run() {

@@ -14,6 +14,7 @@
 #include "airspace_sim/experiment/report.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/stop_signal.h"
 
 int main(int argc, char** argv) {
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   try {
     const atc::ExperimentSpec spec = atc::load_experiment(file);
     const std::vector<atc::Cell> cells = spec.cells();
+    atc::prepare_output_dir(out, "--out");
     atc::CellRunner runner(spec, out, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency()), stop);
     int already = 0;
     for (const atc::Cell& c : cells) already += runner.finished(c) ? 1 : 0;

@@ -14,6 +14,7 @@
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/progress_bar.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "doda/catalog/policy_catalog.h"
@@ -48,6 +49,7 @@ int run(const Options& opt, std::atomic<bool>& stop) {
   atc::RunDescription run{"atc_run", opt.policy.name, policy.details,
                           atc::describe(config.surveillance) + " (QoS " + opt.qos + ")", opt.seed, opt.simulations};
 
+  atc::prepare_output_dir(opt.out_dir, "--out");  // before the simulations, not after them
   std::vector<atc::SimulationResult> results(static_cast<std::size_t>(opt.simulations));
   std::vector<std::string> errors(results.size());
   std::atomic<int> next{0};

@@ -45,7 +45,9 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o) {
   std::vector<Diagnostic> problems = check_scenario(s);
   for (Diagnostic& d : problems) {
     if (d.field.rfind("traffic.interarrival", 0) == 0 && (o.density || o.interarrival)) {
-      d.field = o.interarrival ? "--interarrival" : "--density";
+      // Name the part of MIN:MAX at fault: 0:0 gives two problems, not one line twice.
+      const std::string part = d.field.ends_with(".min_s") ? " MIN" : d.field.ends_with(".max_s") ? " MAX" : "";
+      d.field = o.interarrival ? "--interarrival" + part : "--density";
     } else if (d.field == "traffic.total_aircraft" && o.aircraft) {
       d.field = "--aircraft";
     } else {

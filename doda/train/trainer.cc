@@ -11,6 +11,7 @@
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/output_dir.h"
 #include "doda/nn/model_file.h"
 
 namespace atc::train {
@@ -64,7 +65,7 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
   if (c.rolling_window < 1) throw std::invalid_argument("--window must be at least 1");
   const auto sector = std::make_shared<const Sector>(
       apply_overrides(load_scenario(c.scenario), ScenarioOverrides{c.density, std::nullopt, std::nullopt}));
-  std::filesystem::create_directories(c.out_dir);
+  prepare_output_dir(c.out_dir, "--out");
 
   nn::Parameters<float> params =
       c.init_model.empty() ? nn::glorot_init(c.seed) : nn::load_model(c.init_model).parameters;

@@ -12,6 +12,7 @@
 
 #include "airspace_sim/random/counter_rng.h"
 #include "airspace_sim/util/log.h"
+#include "airspace_sim/util/output_dir.h"
 #include "idl/wire/node.h"
 #include "supervisor/child_process.h"
 #include "supervisor/lan/launch_client.h"
@@ -39,7 +40,7 @@ class Launcher {
     for (const std::string& b : {sim_binary_, agent_binary_}) {
       if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
     }
-    fs::create_directories(o.log_dir);
+    prepare_output_dir(o.log_dir, "--log-dir");
     // Differs per start on any host: supervisors ignore a restarted
     // launcher's old processes, and it ignores requests for its old self.
     incarnation_ = CounterRng::derive_key(static_cast<std::uint64_t>(::getpid()), RngPurpose::kSeedDerivation,

@@ -28,6 +28,7 @@
 #include "airspace_sim/random/counter_rng.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/log.h"
+#include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/soak/resource_monitor.h"
@@ -219,7 +220,12 @@ int main(int argc, char** argv) {
   o.stop_after_s = duration_s;
   o.quiet = true;
   std::atomic<bool>& stop = atc::stop_on_signals();
-  std::filesystem::create_directories(o.out_dir);
+  try {
+    atc::prepare_output_dir(o.out_dir, "--out");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "atc_soak: %s\n", e.what());
+    return 2;
+  }
 
   Faults faults(kinds, every_s, stop_s, loss_pct, loss_s, fault_seed);
   std::vector<atc::ResourceSample> samples;

@@ -50,6 +50,18 @@ expect_failure "negative seed" "--seed: a seed is a whole number .*got '-1'" "$R
 expect_failure "seeds past 2^64" "with --sims 3: seeds --seed \+ i for i < 3 would pass 2\^64 - 1" \
   "$RUN" --case B --policy hold --sims 3 --seed 18446744073709551614 --out "$OUT"
 expect_failure "missing file" "nope.yaml" "$RUN" --case "$TMP/nope.yaml" --policy hold --out "$OUT"
+expect_failure "zero interval" "--interarrival MIN: must be between 1 and 86400 s, got 0" \
+  "$RUN" --case B --interarrival 0:0 --policy hold --out "$OUT"
+grep -q -- "--interarrival MAX: must be between 1 and 86400 s, got 0" "$TMP/err" ||
+  { echo "FAIL zero interval: MAX not named"; FAILURES=$((FAILURES + 1)); }
+
+# An unusable --out fails before the simulations (a million of them would
+# take minutes), and names the option and the path.
+touch "$TMP/a_file"
+expect_failure "--out is a file" "--out $TMP/a_file: exists and is not a directory" \
+  timeout 30 "$RUN" --case B --policy hold --sims 1000000 --out "$TMP/a_file"
+expect_failure "--out under a file" "--out $TMP/a_file/sub: cannot create the directory \(Not a directory\)" \
+  timeout 30 "$RUN" --case B --policy hold --sims 1000000 --out "$TMP/a_file/sub"
 
 if [ -e "$OUT" ]; then echo "FAIL: $OUT was created by a failing run"; FAILURES=$((FAILURES + 1)); fi
 "$RUN" --help | grep -q -- "--policy" || { echo "FAIL: --help does not list --policy"; FAILURES=$((FAILURES + 1)); }

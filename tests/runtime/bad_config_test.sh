@@ -35,6 +35,10 @@ expect seed_span "--seed 18446744073709551615 with --sims 2: seeds --seed \+ i f
   --seed 18446744073709551615
 expect_usage negative_seed "--seed: a seed is a whole number in \[0, 18446744073709551615\], got '-1'" --case B --policy hold --seed -1
 expect_usage time_scale_lockstep "--time-scale requires --realtime" --case B --policy hold --time-scale 10
+"$SUPERVISOR" --domain 105 --case B --policy hold --out "$TMP/bad.model/run" >"$TMP/out_file.out" 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q -- "--out .*bad.model/run: cannot create the directory (Not a directory)" "$TMP/out_file.out" \
+  && ok "--out under a file: $(grep -o -- '--out .*' "$TMP/out_file.out" | cut -c1-100)" \
+  || { fail "--out under a file: exit $code"; cat "$TMP/out_file.out"; }
 "$SUPERVISOR" --config "$TMP/bad.toml" --out "$TMP/out_toml" >"$TMP/toml.out" 2>&1; code=$?
 [ "$code" -ne 0 ] && grep -q "simulations" "$TMP/toml.out" && ok "unknown key in a config file is named" || fail "config file key: exit $code"
 for exe in "$SUPERVISOR" "$SIM" "$AGENT" "$RUNNER" "$BUILD/doda/atc_train"; do
