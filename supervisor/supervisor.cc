@@ -119,7 +119,8 @@ class Supervisor {
     waiter_.attach(clock_);
     if (o_.record_tracks) waiter_.attach(sweeps_);
 
-    log(fmt("%d simulations of %s, policy %s, %s, domain %d, QoS %s; logs in %s/logs", o_.simulations,
+    log(fmt("%d simulation%s of %s, policy %s, %s, domain %d, QoS %s; logs in %s/logs", o_.simulations,
+            o_.simulations == 1 ? "" : "s",
             sector_->scenario().name.c_str(), o_.policy.name.c_str(),
             o_.realtime ? fmt("real time x%g", o_.time_scale).c_str() : "lockstep", o_.domain, o_.qos.c_str(),
             o_.out_dir.c_str()));

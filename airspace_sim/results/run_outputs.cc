@@ -75,10 +75,12 @@ RunSummary summarize_run(std::span<const SimulationResult> rs) {
 std::string format_summary(const Sector& sector, const RunDescription& run, const RunSummary& s) {
   const Scenario& sc = sector.scenario();
   std::string t;
-  t += fmt("%s | %s | density %s (%.0f-%.0f s) | %d simulations, seeds %llu..%llu\n", sc.name.c_str(),
-           run.policy.c_str(), sc.traffic.density.c_str(), sc.traffic.interarrival.min_s,
-           sc.traffic.interarrival.max_s, run.simulations, static_cast<unsigned long long>(run.first_seed),
-           static_cast<unsigned long long>(run.first_seed + static_cast<std::uint64_t>(run.simulations) - 1));
+  const auto first = static_cast<unsigned long long>(run.first_seed);
+  const auto last = static_cast<unsigned long long>(run.first_seed + static_cast<std::uint64_t>(run.simulations) - 1);
+  t += fmt("%s | %s | density %s (%.0f-%.0f s) | ", sc.name.c_str(), run.policy.c_str(), sc.traffic.density.c_str(),
+           sc.traffic.interarrival.min_s, sc.traffic.interarrival.max_s);
+  t += run.simulations == 1 ? fmt("1 simulation, seed %llu\n", first)
+                            : fmt("%d simulations, seeds %llu..%llu\n", run.simulations, first, last);
   if (!run.policy_details.empty()) t += "policy: " + run.policy_details + "\n";
   t += "surveillance: " + run.surveillance + "\n";
   t += fmt("  %-26s %8s %10s %8s %8s\n", "", "mean", "95% CI +-", "min", "max");
