@@ -50,6 +50,7 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # Warnings for the project's own code only (generated and system code excluded).
 add_library(atc_warnings INTERFACE)

@@ -11,13 +11,13 @@ JOBS=${JOBS:-2}
 # Build: compiler, CMake, DDS (Fast DDS 2.9, Fast-CDR, fastddsgen), Eigen,
 # Boost, yaml-cpp (scenario files), CLI11 (options), nlohmann-json (results),
 # tinyxml2 (surveillance properties of a QoS file without Fast DDS's global
-# profile registry), GoogleTest. Run time: fastdds-tools (shm clean, discovery server), iproute2
+# profile registry), zlib (the model file checksum), GoogleTest. Run time: fastdds-tools (shm clean, discovery server), iproute2
 # and nftables (LAN tests: namespaces, loss), gnuplot (plots), procps (soak: ps,
 # pgrep), python3 (QoS profile generator deploy/qos/make_profile.py, LAN tests).
 PACKAGES=(
   g++ cmake make cpp
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev libgtest-dev
+  libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev libgtest-dev zlib1g-dev
   iproute2 nftables procps gnuplot-nox python3
 )
 

@@ -16,7 +16,7 @@ add_library(atc_doda STATIC
 )
 # One fused multiply-add per term in the small kernel (its header says why).
 set_source_files_properties(nn/small_matmul.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")
-target_link_libraries(atc_doda PUBLIC atc_airspace PRIVATE atc_warnings nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(atc_doda PUBLIC atc_airspace PRIVATE atc_warnings nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
 
 add_executable(atc_train train/train_main.cc)
 target_link_libraries(atc_train PRIVATE atc_doda atc_cli atc_warnings)

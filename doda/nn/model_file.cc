@@ -1,6 +1,7 @@
 #include "doda/nn/model_file.h"
 
-#include <boost/crc.hpp>
+#include <zlib.h>
+
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -21,10 +22,11 @@ void put(std::string& out, T v) {
   out.append(bytes, sizeof(T));
 }
 
+// CRC-32 (ISO-HDLC, as zip and PNG): zlib's is ~10x faster than Boost's
+// table-driven one (0.15 vs 1.6 ms for the shipped model), and every agent
+// process checks the model it loads.
 std::uint32_t crc32(const char* data, std::size_t n) {
-  boost::crc_32_type crc;
-  crc.process_bytes(data, n);
-  return crc.checksum();
+  return static_cast<std::uint32_t>(::crc32_z(0UL, reinterpret_cast<const Bytef*>(data), n));
 }
 
 nlohmann::ordered_json to_json(const ModelInfo& m) {
