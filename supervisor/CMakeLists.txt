@@ -14,3 +14,7 @@ target_link_libraries(atc_soak PRIVATE atc_supervisor atc_warnings)
 
 add_executable(atc_launcher lan/launcher_main.cc)
 target_link_libraries(atc_launcher PRIVATE atc_supervisor atc_warnings)
+
+# The floor the runtime bench compares against: one process, one participant.
+add_executable(atc_participant_floor bench/participant_floor.cc)
+target_link_libraries(atc_participant_floor PRIVATE atc_wire CLI11::CLI11 atc_warnings)

@@ -6,7 +6,9 @@
 //  2. the CPU time of the whole distributed run, advisory round-trip
 //     percentiles (sweep out -> advisory accepted), the peak RSS and CPU
 //     time of the agent processes;
-//  3. the step time with 10, 50, 100 and 200 aircraft processes in the air
+//  3. the floor of one process and one participant per aircraft: 30
+//     processes that only start and create and delete a DDS participant;
+//  4. the step time with 10, 50, 100 and 200 aircraft processes in the air
 //     at once (synthetic steady:N sector, plain policy).
 //
 //   atc_runtime_bench [--rounds 3] [--scale 10,50,100,200] [--domain 80] [--keep-logs DIR]
@@ -22,13 +24,16 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "airspace_sim/episode/episode.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "doda/catalog/policy_catalog.h"
+#include "idl/wire/qos_profile.h"
 #include "supervisor/child_process.h"
 
 namespace {
@@ -102,6 +107,33 @@ Distributed run_distributed(const std::string& args, int domain, const fs::path&
   return d;
 }
 
+/// The floor of one process and one participant per aircraft: `n`
+/// atc_participant_floor processes started at once (each: exec, Fast DDS
+/// loaded, an agent's participant created and deleted), until all have ended.
+Usage participant_floor(int n, int domain, const fs::path& log, double& wall_s) {
+  const std::string exe = atc::build_executable("supervisor/atc_participant_floor");
+  const std::string qos = atc::wire::resolve_qos_profile("");
+  const Usage before = children_usage();
+  const auto t0 = Clock::now();
+  bool ok = true;
+  {
+    std::vector<std::unique_ptr<atc::ChildProcess>> children;
+    for (int i = 0; i < n; ++i) {
+      children.push_back(std::make_unique<atc::ChildProcess>(
+          std::vector<std::string>{exe, "--domain", std::to_string(domain), "--qos", qos, "--id-hint", std::to_string(i)},
+          log.string()));
+    }
+    for (auto& c : children) {
+      while (!c->poll()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      ok = ok && c->status()->ok();
+    }
+  }
+  wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!ok) std::fprintf(stderr, "a participant floor process failed, see %s\n", log.c_str());
+  const Usage after = children_usage();
+  return {after.cpu_s - before.cpu_s, after.context_switches - before.context_switches};
+}
+
 double in_process_s(const std::string& policy, std::uint64_t seed) {
   const auto sector = std::make_shared<const atc::Sector>(atc::load_scenario("B"));
   atc::PolicyOptions options;
@@ -172,6 +204,20 @@ int main(int argc, char** argv) {
                 median(inproc), median(dist), median(dist) / median(inproc), median(cpu), median(switches), ms("p50"),
                 ms("p90"), ms("p99"),
                 mb("median"), mb("max"), last.agent_stats.value("/agent_cpu_ms/median"_json_pointer, 0.0));
+  }
+
+  {
+    std::vector<double> inproc, wall, cpu;
+    for (int r = 0; r < rounds; ++r) {
+      inproc.push_back(in_process_s("da+do", 1000 + static_cast<std::uint64_t>(r)));
+      double wall_s = 0;
+      cpu.push_back(participant_floor(30, domain, tmp / "participant_floor.log", wall_s).cpu_s);
+      wall.push_back(wall_s);
+      stop_if_asked(stop, tmp_dir);
+    }
+    std::printf("%-9s %11.3f %13.2f %7.1f %9.2f   (30 processes at once that only start, create an agent's DDS\n"
+                "%-9s %11s %13s %7s %9s    participant and delete it: no endpoint, no message; in-proc = DA+DO)\n",
+                "floor", median(inproc), median(wall), median(wall) / median(inproc), median(cpu), "", "", "", "", "");
   }
 
   std::printf("\nstep time with N aircraft processes in the air at once (steady:N:180 sector, plain policy, lockstep)\n");

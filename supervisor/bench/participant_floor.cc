@@ -1,0 +1,34 @@
+// atc_participant_floor: the least an aircraft_agent process can cost. It
+// starts (loading Fast DDS), creates the DDS participant an agent creates
+// (same QoS profile, same choice of participant id) and deletes it: no
+// endpoint, no message, no model. atc_runtime_bench starts 30 at once to
+// show the floor of one process and one participant per aircraft.
+//
+//   atc_participant_floor --domain 80 --qos deploy/qos/clean.xml --id-hint 7
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "idl/wire/node.h"
+
+int main(int argc, char** argv) {
+  int domain = 0;
+  std::string qos;
+  std::uint32_t id_hint = 0;
+  CLI::App app{"atc_participant_floor: start, create an agent's DDS participant, delete it, exit (a benchmark floor)."};
+  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, atc::wire::kMaxDomainId));
+  app.add_option("--qos", qos, "QoS profile file")->required()->check(CLI::ExistingFile);
+  app.add_option("--id-hint", id_hint, "Where the search for a free participant id starts (agents: their aircraft id)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const atc::wire::Node node({.domain_id = domain, .qos_profile = qos, .name = "participant_floor",
+                                .id_search_start = id_hint});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "atc_participant_floor: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
