@@ -5,6 +5,7 @@
 #include <atomic>
 
 #include "aircraft_agent/agent_process.h"
+#include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/stop_signal.h"
@@ -24,12 +25,13 @@ int main(int argc, char** argv) {
   app.add_option("--run-id", o.run_id, "Identifier of the simulation on the wire")->required();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
-  app.add_option("--start-timeout", o.start_timeout_s, "Seconds to wait for the aircraft to appear")->check(CLI::PositiveNumber);
+  app.add_option("--start-timeout", o.start_timeout_s, "Seconds to wait for the aircraft to appear")->check(atc::finite_positive());
   app.add_option("--first-sweep-timeout", o.first_sweep_timeout_s,
                  "Seconds to wait for the simulator's first radar sweep before leaving (exit 4) for a replacement")
-      ->check(CLI::PositiveNumber);
+      ->check(atc::finite_positive());
   app.add_option("--sim-pid", o.sim_pid, "Take radar sweeps only from this process (0: any)");
-  app.add_option("--deadline", o.deadline_s, "Real time: seconds within which each advisory is due (0: none)");
+  app.add_option("--deadline", o.deadline_s, "Real time: seconds within which each advisory is due (0: none)")
+      ->check(atc::finite_in(0.0, 3600.0));
   app.add_option("--trace", o.trace_path, "Write every observation and decision to this CSV file");
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);

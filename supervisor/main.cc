@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 
+#include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "idl/wire/qos_profile.h"
@@ -25,14 +26,14 @@ int main(int argc, char** argv) {
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   auto* realtime = app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
   app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second")
-      ->check(CLI::Range(0.01, 10000.0))
+      ->check(atc::finite_in(0.01, 10000.0))
       ->needs(realtime);  // lockstep has no time scale: ignoring it would hide a mistake
   app.add_option("--launch-lead", o.launch_lead_s, "Wall seconds an agent is started before its aircraft enters")
-      ->check(CLI::Range(0.0, 600.0));
+      ->check(atc::finite_in(0.0, 600.0));
   app.add_option("--max-waiting-agents", o.max_waiting_agents, "Agents started ahead and waiting, at most")
       ->check(CLI::Range(1, 10000));
   app.add_option("--advisory-timeout", o.advisory_timeout_s, "Lockstep: seconds airspace_sim waits for an advisory")
-      ->check(CLI::PositiveNumber);
+      ->check(atc::finite_positive());
   app.add_option("--out", o.out_dir, "Output directory (results, logs/)")->required();
   app.add_option("--sim-binary", o.sim_binary, "airspace_sim executable (default: next to this build)");
   app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: next to this build)");
@@ -48,9 +49,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024));
   app.add_option("--sim-host", o.sim_host, "LAN: start airspace_sim through this host's launcher");
   app.add_option("--host-timeout", o.host_timeout_s, "LAN: seconds without an announcement before a host is lost")
-      ->check(CLI::Range(1.5, 3600.0));
+      ->check(atc::finite_in(1.5, 3600.0));
   app.add_option("--wait-hosts", o.wait_hosts_s, "LAN: seconds to wait for the launchers at start")
-      ->check(CLI::Range(0.0, 3600.0));
+      ->check(atc::finite_in(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: stop every child, write nothing, exit 130

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests of the simulation core, the policies and the wire types.
 add_executable(atc_unit_tests
   core/baseline_policies_test.cc
+  core/cli_options_test.cc
   core/determinism_test.cc
   core/isa_test.cc
   core/kinematics_test.cc
@@ -20,7 +21,7 @@ add_executable(atc_unit_tests
   doda/training_test.cc
   idl/round_trip_test.cc
 )
-target_link_libraries(atc_unit_tests PRIVATE atc_airspace atc_doda atc_msg GTest::gtest_main atc_warnings)
+target_link_libraries(atc_unit_tests PRIVATE atc_airspace atc_doda atc_cli atc_msg GTest::gtest_main atc_warnings)
 
 # Unit tests of the runtime's parts (DDS types; real participants only in
 # the participant-id and sweep-size tests, each on its own domain).

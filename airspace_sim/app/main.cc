@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "airspace_sim/app/sim_process.h"
+#include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/stop_signal.h"
@@ -24,15 +25,15 @@ int main(int argc, char** argv) {
   app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   auto* realtime = app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
   app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second (x1, x10, ...)")
-      ->check(CLI::Range(0.01, 10000.0))
+      ->check(atc::finite_in(0.01, 10000.0))
       ->needs(realtime);  // lockstep has no time scale: ignoring it would hide a mistake
   app.add_option("--advisory-timeout", o.advisory_timeout_s, "Lockstep: seconds to wait for an advisory before holding")
-      ->check(CLI::PositiveNumber);
+      ->check(atc::finite_positive());
   bool no_roster = false;
   app.add_flag("--no-roster", no_roster, "Accept advisories from any agent (agents started by hand, no supervisor)");
   app.add_option("--supervisor-pid", o.supervisor_pid, "Take the agent roster only from this process (0: any)");
   app.add_option("--linger", o.linger_s, "Seconds to stay up after the end for readers to acknowledge (a supervisor ends it sooner)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(atc::finite_non_negative());
   app.add_option("--stats", o.stats_path, "Write round-trip and step-time figures (JSON) here");
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);

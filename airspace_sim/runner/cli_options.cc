@@ -1,6 +1,8 @@
 #include "airspace_sim/runner/cli_options.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +13,27 @@ namespace {
 std::string text(double v) {
   std::ostringstream s;
   s.precision(17);
+  s << v;
+  return s.str();
+}
+
+/// A finite number in [lo, hi] (`lo_open`: in (lo, hi]); `range` names it in messages.
+CLI::Validator finite_check(double lo, double hi, bool lo_open, const std::string& range) {
+  return CLI::Validator(
+      [=](std::string& input) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(input.c_str(), &end);
+        const bool number = !input.empty() && end == input.c_str() + input.size() && std::isfinite(v);
+        if (!number || v > hi || (lo_open ? v <= lo : v < lo)) {
+          return "must be a finite number " + range + ", got '" + input + "'";
+        }
+        return {};
+      },
+      "FLOAT " + range);
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
   s << v;
   return s.str();
 }
@@ -46,6 +69,16 @@ CLI::Option* add_seed_option(CLI::App& app, std::uint64_t& seed, const std::stri
       },
       "UINT64");
   return app.add_option(name, seed, help)->check(whole_number);
+}
+
+CLI::Validator finite_in(double lo, double hi) {
+  return finite_check(lo, hi, false, "in [" + number_text(lo) + ", " + number_text(hi) + "]");
+}
+CLI::Validator finite_positive() {
+  return finite_check(0.0, std::numeric_limits<double>::max(), true, "> 0");
+}
+CLI::Validator finite_non_negative() {
+  return finite_check(0.0, std::numeric_limits<double>::max(), false, ">= 0");
 }
 
 void check_seed_span(std::uint64_t seed, long count, const std::string& seed_option, const std::string& count_option) {

@@ -36,6 +36,15 @@ CLI::Option* add_seed_option(CLI::App& app, std::uint64_t& seed, const std::stri
 void check_seed_span(std::uint64_t seed, long count, const std::string& seed_option = "--seed",
                      const std::string& count_option = "--sims");
 
+/// Checks of number options that, unlike CLI::Range, PositiveNumber and
+/// NonNegativeNumber, refuse NaN and infinity (every comparison with NaN is
+/// false, so those let "nan" through): finite and in [lo, hi].
+CLI::Validator finite_in(double lo, double hi);
+/// Finite and > 0.
+CLI::Validator finite_positive();
+/// Finite and >= 0.
+CLI::Validator finite_non_negative();
+
 /// The policy flags that reproduce `policy` on another command line.
 std::vector<std::string> policy_args(const PolicyOptions& policy);
 

@@ -41,16 +41,17 @@ int main(int argc, char** argv) {
   app.add_option("--threads", c.threads, "Threads for rollouts and gradients (the weights depend on it)")
       ->check(CLI::Range(1, 64));
   app.add_option("--window", c.rolling_window, "Rolling-mean window that selects the best model")->check(CLI::Range(1, 100000));
-  app.add_option("--time-limit", c.time_limit_s, "Stop after this many seconds (0 = no limit)");
-  app.add_option("--lr", c.ppo.adam.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber);
+  app.add_option("--time-limit", c.time_limit_s, "Stop after this many seconds (0 = no limit)")
+      ->check(atc::finite_non_negative());
+  app.add_option("--lr", c.ppo.adam.learning_rate, "Adam learning rate")->check(atc::finite_positive());
   app.add_option("--lr-final", c.final_learning_rate, "Anneal the learning rate linearly to this (-1: constant)")
-      ->check(CLI::Range(-1.0, 1.0));
+      ->check(atc::finite_in(-1.0, 1.0));
   app.add_option("--minibatch", c.ppo.minibatch, "PPO minibatch")->check(CLI::Range(8, 1 << 20));
   app.add_option("--epochs", c.ppo.epochs, "PPO epochs per update")->check(CLI::Range(1, 100));
-  app.add_option("--entropy", c.ppo.entropy_coef, "Entropy coefficient")->check(CLI::NonNegativeNumber);
-  app.add_option("--gamma", c.ppo.gamma, "Discount factor")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--lambda", c.ppo.lambda, "GAE lambda")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--clip", c.ppo.clip, "PPO clip range")->check(CLI::Range(0.01, 1.0));
+  app.add_option("--entropy", c.ppo.entropy_coef, "Entropy coefficient")->check(atc::finite_non_negative());
+  app.add_option("--gamma", c.ppo.gamma, "Discount factor")->check(atc::finite_in(0.0, 1.0));
+  app.add_option("--lambda", c.ppo.lambda, "GAE lambda")->check(atc::finite_in(0.0, 1.0));
+  app.add_option("--clip", c.ppo.clip, "PPO clip range")->check(atc::finite_in(0.01, 1.0));
   app.add_option("--init", c.init_model, "Continue from this model file");
   app.add_option("--out", c.out_dir, "Output directory")->required();
   bool quiet = false;

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdlib>
 
+#include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "idl/wire/node.h"
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   app.add_option("--log-dir", o.log_dir, "Directory of the started processes' output (default: $TMPDIR/atc-launcher-HOST)");
   app.add_option("--orphan-grace", o.orphan_grace_s,
                  "Seconds without a live supervisor before its processes are stopped (a shorter partition heals)")
-      ->check(CLI::Range(0.0, 86400.0));
+      ->check(atc::finite_in(0.0, 86400.0));
   app.add_option("--sim-binary", o.sim_binary, "airspace_sim executable (default: this build's)");
   app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: this build's)");
   CLI11_PARSE(app, argc, argv);

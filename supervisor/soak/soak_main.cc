@@ -26,6 +26,7 @@
 #include <thread>
 
 #include "airspace_sim/random/counter_rng.h"
+#include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
@@ -179,15 +180,16 @@ int main(int argc, char** argv) {
   CLI::App app{"atc_soak: distributed simulations back to back with periodic faults, watching for leaks."};
   atc::add_scenario_options(app, o.scenario, false);
   atc::add_policy_options(app, o.policy, false);
-  app.add_option("--duration", duration_s, "Wall seconds to keep starting simulations")->check(CLI::PositiveNumber);
+  app.add_option("--duration", duration_s, "Wall seconds to keep starting simulations")->check(atc::finite_positive());
   app.add_option("--faults", faults_text, "Comma list of kill, stop, loss (loss needs --netns); empty: none");
-  app.add_option("--fault-every", every_s, "Seconds between faults")->check(CLI::PositiveNumber);
-  app.add_option("--stop-for", stop_s, "Seconds an agent stays frozen by SIGSTOP")->check(CLI::PositiveNumber);
-  app.add_option("--loss", loss_pct, "Packet loss percentage of a loss fault")->check(CLI::Range(0.0, 100.0));
-  app.add_option("--loss-for", loss_s, "Seconds a loss fault lasts")->check(CLI::PositiveNumber);
+  app.add_option("--fault-every", every_s, "Seconds between faults")->check(atc::finite_positive());
+  app.add_option("--stop-for", stop_s, "Seconds an agent stays frozen by SIGSTOP")->check(atc::finite_positive());
+  app.add_option("--loss", loss_pct, "Packet loss percentage of a loss fault")->check(atc::finite_in(0.0, 100.0));
+  app.add_option("--loss-for", loss_s, "Seconds a loss fault lasts")->check(atc::finite_positive());
   app.add_option("--fault-seed", fault_seed, "Seed of the fault schedule");
-  app.add_option("--report-every", report_s, "Seconds between report lines")->check(CLI::PositiveNumber);
-  app.add_option("--max-rss-slope", max_rss_slope, "Fail above this RSS growth of the supervisor (KB per minute)");
+  app.add_option("--report-every", report_s, "Seconds between report lines")->check(atc::finite_positive());
+  app.add_option("--max-rss-slope", max_rss_slope, "Fail above this RSS growth of the supervisor (KB per minute)")
+      ->check(atc::finite_non_negative());
   app.add_flag("--netns", netns, "Run inside a private network namespace with a private /dev/shm (needed for loss faults)");
   atc::add_seed_option(app, o.seed, "Seed of the first simulation");
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));

@@ -34,6 +34,8 @@ expect bad_doda "--doda-m: disturbed states must be in" --case B --policy da+do 
 expect seed_span "--seed 18446744073709551615 with --sims 2: seeds --seed \+ i for i < 2 would pass 2\^64 - 1" --case B --policy hold --sims 2 \
   --seed 18446744073709551615
 expect_usage negative_seed "--seed: a seed is a whole number in \[0, 18446744073709551615\], got '-1'" --case B --policy hold --seed -1
+expect_usage time_scale_nan "--time-scale: must be a finite number in \[0.01, 10000\], got 'nan'" --case B --policy hold --realtime --time-scale nan
+expect_usage launch_lead_inf "--launch-lead: must be a finite number in \[0, 600\], got 'inf'" --case B --policy hold --launch-lead inf
 expect_usage time_scale_lockstep "--time-scale requires --realtime" --case B --policy hold --time-scale 10
 "$SUPERVISOR" --domain 105 --case B --policy hold --out "$TMP/bad.model/run" >"$TMP/out_file.out" 2>&1; code=$?
 [ "$code" -eq 2 ] && grep -q -- "--out .*bad.model/run: cannot create the directory (Not a directory)" "$TMP/out_file.out" \
