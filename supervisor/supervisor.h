@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The supervisor: runs K simulations of a configuration across processes.
+/// The supervisor: runs K simulations of a configuration across processes,
+/// one after the other (each by a SimulationDriver, simulation_driver.h).
 /// For each simulation it starts airspace_sim, starts every aircraft's
 /// aircraft_agent shortly before the aircraft enters (LaunchPlan), tells the
 /// simulator which process answers for which aircraft (atc/agent_roster),
