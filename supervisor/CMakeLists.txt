@@ -10,7 +10,7 @@ target_link_libraries(supervisor PRIVATE atc_supervisor atc_warnings)
 add_executable(atc_runtime_bench bench/runtime_bench.cc)
 target_link_libraries(atc_runtime_bench PRIVATE atc_supervisor nlohmann_json::nlohmann_json CLI11::CLI11 atc_warnings)
 
-add_executable(atc_soak soak/soak_main.cc soak/resource_monitor.cc)
+add_executable(atc_soak soak/soak_main.cc soak/fault_injector.cc soak/resource_monitor.cc)
 target_link_libraries(atc_soak PRIVATE atc_supervisor atc_warnings)
 
 add_executable(atc_launcher lan/launcher_main.cc)

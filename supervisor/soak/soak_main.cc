@@ -11,27 +11,23 @@
 
 #include <sched.h>
 #include <sys/mount.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
-#include <filesystem>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
 
-#include "airspace_sim/random/counter_rng.h"
 #include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "idl/wire/qos_profile.h"
+#include "supervisor/soak/fault_injector.h"
 #include "supervisor/soak/resource_monitor.h"
 #include "supervisor/supervisor.h"
 
@@ -44,119 +40,6 @@ std::string fmt(const char* format, auto... args) {
   std::snprintf(buf, sizeof buf, format, args...);
   return buf;
 }
-
-struct FaultCounts {
-  long kills = 0, stops = 0, losses = 0;
-  long stops_resumed = 0, losses_healed = 0;
-};
-
-/// Injects the configured faults into the running simulation's processes,
-/// one every `every_s`, chosen and aimed by draws from the soak seed.
-class Faults final : public atc::RunHooks {
- public:
-  Faults(std::set<std::string> kinds, double every_s, double stop_s, double loss_pct, double loss_s, std::uint64_t seed)
-      : kinds_(std::move(kinds)), every_s_(every_s), stop_s_(stop_s), loss_pct_(loss_pct), loss_s_(loss_s),
-        seed_(seed), next_(Clock::now() + seconds(every_s)) {}
-
-  void on_tick(int sim, const std::map<atc::AircraftId, atc::ManagedProcess*>& agents) override {
-    const auto now = Clock::now();
-    if (stopped_pid_ > 0 && now >= resume_at_) {
-      ::kill(stopped_pid_, SIGCONT);  // one of this run's agents, by PID
-      atc::log_line("soak", fmt("fault: SIGCONT to pid %d", stopped_pid_));
-      stopped_pid_ = 0;
-      ++counts_.stops_resumed;
-    }
-    if (loss_on_ && now >= heal_at_) {
-      set_loss(0.0);
-      loss_on_ = false;
-      ++counts_.losses_healed;
-    }
-    if (kinds_.empty() || now < next_ || agents.empty()) return;
-    next_ = now + seconds(every_s_);
-    atc::CounterRng rng(seed_, atc::RngPurpose::kSeedDerivation, static_cast<std::uint64_t>(fault_index_++));
-    std::vector<std::string> kinds(kinds_.begin(), kinds_.end());
-    const std::string kind = kinds[rng.next_u64() % kinds.size()];
-    auto it = agents.begin();
-    std::advance(it, static_cast<long>(rng.next_u64() % agents.size()));
-    if (kind == "kill") {
-      atc::log_line("soak", fmt("fault: SIGKILL to the agent of aircraft %u (pid %d), simulation %d", it->first,
-                                it->second->pid(), sim));
-      it->second->signal(SIGKILL);
-      ++counts_.kills;
-    } else if (kind == "stop" && stopped_pid_ == 0) {
-      atc::log_line("soak", fmt("fault: SIGSTOP to the agent of aircraft %u (pid %d) for %.0f s", it->first,
-                                it->second->pid(), stop_s_));
-      it->second->signal(SIGSTOP);
-      stopped_pid_ = it->second->pid();
-      resume_at_ = now + seconds(stop_s_);
-      ++counts_.stops;
-    } else if (kind == "loss" && !loss_on_) {
-      set_loss(loss_pct_);
-      loss_on_ = true;
-      heal_at_ = now + seconds(loss_s_);
-      ++counts_.losses;
-    }
-  }
-
-  void on_simulation_end(int sim, const atc::SimulationResult* r, const atc::SupervisorCounters& c) override {
-    std::lock_guard lock(mutex_);
-    counters_ = c;
-    if (!r) ++failed_;
-    (void)sim;
-  }
-
-  /// Ends any fault still in force (at the end of the run).
-  void heal() {
-    if (stopped_pid_ > 0) {
-      ::kill(stopped_pid_, SIGCONT);
-      stopped_pid_ = 0;
-      ++counts_.stops_resumed;
-    }
-    if (loss_on_) {
-      set_loss(0.0);
-      loss_on_ = false;
-      ++counts_.losses_healed;
-    }
-  }
-
-  FaultCounts counts() const { return counts_; }
-  atc::SupervisorCounters counters() {
-    std::lock_guard lock(mutex_);
-    return counters_;
-  }
-  long failed() const { return failed_; }
-
- private:
-  static Clock::duration seconds(double s) {
-    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
-  }
-  // Only inside the soak's own network namespace (--netns): its lo is ours.
-  // nftables drops a random share of UDP packets (this kernel has no netem).
-  static void set_loss(double pct) {
-    const std::string cmd =
-        pct > 0 ? fmt("nft add table inet atc_soak 2>/dev/null; nft flush table inet atc_soak; "
-                      "nft add chain inet atc_soak in '{ type filter hook input priority 0; }' && "
-                      "nft add rule inet atc_soak in meta l4proto udp numgen random mod 1000 '<' %d drop",
-                      static_cast<int>(pct * 10.0 + 0.5))
-                : std::string("nft delete table inet atc_soak 2>/dev/null");
-    atc::log_line("soak", std::string("fault: ") + (pct > 0 ? fmt("%g%% packet loss on lo", pct) : "loss healed"));
-    if (std::system(cmd.c_str()) != 0 && pct > 0) atc::log_line("soak", "nft failed: " + cmd);
-  }
-
-  std::set<std::string> kinds_;
-  double every_s_, stop_s_, loss_pct_, loss_s_;
-  std::uint64_t seed_;
-  Clock::time_point next_;
-  long fault_index_ = 0;
-  pid_t stopped_pid_ = 0;
-  Clock::time_point resume_at_{};
-  bool loss_on_ = false;
-  Clock::time_point heal_at_{};
-  FaultCounts counts_;
-  std::mutex mutex_;
-  atc::SupervisorCounters counters_;
-  long failed_ = 0;
-};
 
 /// A private network namespace with its own loopback, so packet loss and
 /// every packet stay inside it. Must run before any thread is started.
@@ -177,7 +60,8 @@ int main(int argc, char** argv) {
   double duration_s = 120, every_s = 20, stop_s = 3, loss_pct = 20, loss_s = 10, report_s = 10, max_rss_slope = 300;
   std::uint64_t fault_seed = 1;
   bool netns = false;
-  CLI::App app{"atc_soak: distributed simulations back to back with periodic faults, watching for leaks."};
+  CLI::App app{"atc_soak: distributed simulations back to back with periodic faults, watching for leaks\n"
+               "(default: --case B --policy baseline)."};
   atc::add_scenario_options(app, o.scenario, false);
   atc::add_policy_options(app, o.policy, false);
   app.add_option("--duration", duration_s, "Wall seconds to keep starting simulations")->check(atc::finite_positive());
@@ -197,7 +81,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out_dir, "Output directory (results, logs/, soak_report.txt, soak_samples.csv)")->required();
   CLI11_PARSE(app, argc, argv);
   if (o.scenario.scenario.empty()) o.scenario.scenario = "B";
-  if (o.policy.name.empty() || o.policy.name == "hold") o.policy.name = o.policy.name.empty() ? "baseline" : o.policy.name;
+  if (app.count("--policy") == 0) o.policy.name = "baseline";  // a learned policy: the agents load the model
   std::set<std::string> kinds;
   for (std::stringstream list(faults_text); list.good();) {
     std::string k;
@@ -229,7 +113,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  Faults faults(kinds, every_s, stop_s, loss_pct, loss_s, fault_seed);
+  atc::FaultInjector faults(kinds, every_s, stop_s, loss_pct, loss_s, fault_seed);
   std::vector<atc::ResourceSample> samples;
   std::atomic<bool> done{false};
   const auto start = Clock::now();
@@ -243,7 +127,7 @@ int main(int argc, char** argv) {
         samples.push_back(atc::sample_process(self, t));
         const atc::ResourceSample& s = samples.back();
         const atc::SupervisorCounters c = faults.counters();
-        const FaultCounts f = faults.counts();
+        const atc::FaultCounts f = faults.counts();
         std::printf("t=%6.0fs  sims %4ld  aircraft %6ld  violations %5ld  faults %3ld (kill %ld, stop %ld, loss %ld)  "
                     "replaced %3ld  rss %6ld KB  fds %4ld  threads %3ld  shm %3ld  zombies %ld  children %ld\n",
                     t, c.simulations, c.aircraft, c.violations, f.kills + f.stops + f.losses, f.kills, f.stops,
@@ -257,9 +141,9 @@ int main(int argc, char** argv) {
   const int code = atc::run_supervisor(o, stop, &faults);
   faults.heal();
   std::this_thread::sleep_for(std::chrono::seconds(6));  // let departed participants' leases expire
-  samples.push_back(atc::sample_process(self, std::chrono::duration<double>(Clock::now() - start).count()));
   done.store(true);
-  monitor.join();
+  monitor.join();  // before the last sample: the monitor thread appends to `samples` too
+  samples.push_back(atc::sample_process(self, std::chrono::duration<double>(Clock::now() - start).count()));
 
   // Slopes over the samples taken while the supervisor ran (the last one is
   // after it ended and its participant was deleted).
@@ -267,11 +151,11 @@ int main(int argc, char** argv) {
   const atc::ResourceSample& first = samples.front();
   const atc::ResourceSample& last = samples.back();
   const atc::SupervisorCounters c = faults.counters();
-  const FaultCounts f = faults.counts();
+  const atc::FaultCounts f = faults.counts();
   const long recovered_kills = std::min(f.kills, c.replacements);
   std::vector<std::string> failures;
   if (code != 0) failures.push_back(fmt("supervisor ended with code %d", code));
-  if (faults.failed() > 0) failures.push_back(fmt("%ld simulations failed", faults.failed()));
+  if (faults.failed_simulations() > 0) failures.push_back(fmt("%ld simulations failed", faults.failed_simulations()));
   if (sl.rss_kb_per_min > max_rss_slope) failures.push_back(fmt("RSS grows %.0f KB/min (limit %.0f)", sl.rss_kb_per_min, max_rss_slope));
   if (sl.fds_per_min > 1.0) failures.push_back(fmt("open files grow %.2f per minute", sl.fds_per_min));
   if (sl.threads_per_min > 1.0) failures.push_back(fmt("threads grow %.2f per minute", sl.threads_per_min));
