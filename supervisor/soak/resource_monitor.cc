@@ -89,6 +89,7 @@ SlopeReport slopes(const std::vector<ResourceSample>& samples, double warmup_fra
     threads.push_back(static_cast<double>(s.threads));
   }
   r.samples_used = static_cast<int>(t.size());
+  r.span_s = t.size() < 2 ? 0.0 : 60.0 * (t.back() - t.front());
   r.rss_kb_per_min = slope(t, rss);
   r.fds_per_min = slope(t, fds);
   r.threads_per_min = slope(t, threads);

@@ -33,6 +33,7 @@ struct SlopeReport {
   double fds_per_min = 0.0;
   double threads_per_min = 0.0;
   int samples_used = 0;
+  double span_s = 0.0;  // from the first to the last sample used
 };
 
 /// Slopes over the samples after the first `warmup_fraction` of the run.

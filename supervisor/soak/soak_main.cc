@@ -35,6 +35,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// Seconds of samples after the warm-up needed to judge a slope.
+constexpr double kMinSlopeSpanS = 60.0;
+
 std::string fmt(const char* format, auto... args) {
   char buf[1024];
   std::snprintf(buf, sizeof buf, format, args...);
@@ -156,9 +159,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> failures;
   if (code != 0) failures.push_back(fmt("supervisor ended with code %d", code));
   if (faults.failed_simulations() > 0) failures.push_back(fmt("%ld simulations failed", faults.failed_simulations()));
-  if (sl.rss_kb_per_min > max_rss_slope) failures.push_back(fmt("RSS grows %.0f KB/min (limit %.0f)", sl.rss_kb_per_min, max_rss_slope));
-  if (sl.fds_per_min > 1.0) failures.push_back(fmt("open files grow %.2f per minute", sl.fds_per_min));
-  if (sl.threads_per_min > 1.0) failures.push_back(fmt("threads grow %.2f per minute", sl.threads_per_min));
+  // The supervisor's RSS grows over its first simulations (Fast DDS's pools)
+  // for some 15 s: a slope over less than a minute after the warm-up would
+  // judge that growth, not a leak.
+  const bool slopes_judged = sl.span_s >= kMinSlopeSpanS;
+  if (slopes_judged) {
+    if (sl.rss_kb_per_min > max_rss_slope) failures.push_back(fmt("RSS grows %.0f KB/min (limit %.0f)", sl.rss_kb_per_min, max_rss_slope));
+    if (sl.fds_per_min > 1.0) failures.push_back(fmt("open files grow %.2f per minute", sl.fds_per_min));
+    if (sl.threads_per_min > 1.0) failures.push_back(fmt("threads grow %.2f per minute", sl.threads_per_min));
+  }
   if (last.shm_entries > first.shm_entries) failures.push_back(fmt("/dev/shm entries %ld -> %ld", first.shm_entries, last.shm_entries));
   if (last.zombies > 0) failures.push_back(fmt("%ld zombie children", last.zombies));
   if (last.children > 0) failures.push_back(fmt("%ld children still running", last.children));
@@ -176,6 +185,10 @@ int main(int argc, char** argv) {
                 sl.fds_per_min, first.threads, last.threads, sl.threads_per_min);
   report += fmt("/dev/shm entries %ld -> %ld, zombie children at the end %ld, children still running %ld\n",
                 first.shm_entries, last.shm_entries, last.zombies, last.children);
+  if (!slopes_judged) {
+    report += fmt("slopes not judged: %.0f s of samples after the warm-up, %.0f s needed (--duration 120 or more)\n",
+                  sl.span_s, kMinSlopeSpanS);
+  }
   report += failures.empty() ? "verdict: PASS\n" : "verdict: FAIL\n";
   for (const std::string& why : failures) report += "  - " + why + "\n";
   std::string csv = "t_s,rss_kb,fds,threads,shm_entries,zombies,children\n";

@@ -21,6 +21,7 @@ wait "$S"; code=$?
 R=$TMP/soak/soak_report.txt
 [ "$code" -eq 0 ] && ok "soak passed" || { fail "soak exit $code"; cat "$R" 2>/dev/null || tail -5 "$TMP/soak.out"; }
 grep -q "verdict: PASS" "$R" && ok "verdict PASS" || fail "verdict: $(grep verdict "$R")"
+! grep -q "slopes not judged" "$R" && ok "slopes judged" || fail "$(grep 'slopes not judged' "$R")"
 sims=$(grep -o 'simulations [0-9]*' "$R" | head -1 | grep -o '[0-9]*$')
 [ -n "$sims" ] && [ "$sims" -ge 2 ] && ok "$sims simulations" || fail "simulations: '$sims'"
 grep -E '^faults' "$R"
