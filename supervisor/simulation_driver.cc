@@ -13,6 +13,7 @@
 #include "airspace_sim/random/counter_rng.h"
 #include "airspace_sim/scenario/spawn_schedule.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "supervisor/child_process.h"
 
@@ -28,11 +29,6 @@ std::string host_name() {
   return buf;
 }
 
-std::string fmt(const char* format, auto... args) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, format, args...);
-  return buf;
-}
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include "airspace_sim/results/run_outputs.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/progress_bar.h"
@@ -23,11 +24,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string fmt(const char* format, auto... args) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, format, args...);
-  return buf;
-}
 
 class Supervisor {
  public:

@@ -9,6 +9,7 @@
 #include "airspace_sim/stats/paired_tests.h"
 #include "airspace_sim/stats/summary_stats.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/format.h"
 #include "doda/catalog/policy_catalog.h"
 
 namespace atc {
@@ -16,11 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fmt(const char* format, auto... args) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, format, args...);
-  return buf;
-}
 
 std::string case_label(const Cell& c) {
   std::string s = fs::path(c.scenario).stem().string();

@@ -7,15 +7,11 @@
 
 #include "airspace_sim/geo/units.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/format.h"
 
 namespace atc {
 namespace {
 
-std::string fmt(const char* format, auto... args) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, format, args...);
-  return buf;
-}
 
 const char* status_name(FlightStatus s) {
   switch (s) {

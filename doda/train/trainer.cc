@@ -11,17 +11,13 @@
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/format.h"
 #include "airspace_sim/util/output_dir.h"
 #include "doda/nn/model_file.h"
 
 namespace atc::train {
 namespace {
 
-std::string fmt(const char* format, auto... args) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, format, args...);
-  return buf;
-}
 
 nn::ModelInfo model_info(const TrainConfig& c, const Sector& sector, long episodes, double rolling) {
   nn::ModelInfo info;

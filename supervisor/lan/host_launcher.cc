@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "airspace_sim/random/counter_rng.h"
+#include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "idl/wire/node.h"
@@ -92,11 +93,6 @@ class Launcher {
   }
 
  private:
-  static std::string fmt(const char* format, auto... args) {
-    char buf[1024];
-    std::snprintf(buf, sizeof buf, format, args...);
-    return buf;
-  }
   void log(const std::string& m) const { log_line("atc_launcher", m); }
 
   void publish_announce() {

@@ -8,18 +8,10 @@
 #include <vector>
 
 #include "airspace_sim/random/counter_rng.h"
+#include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 
 namespace atc {
-namespace {
-
-std::string fmt(const char* format, auto... args) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf, format, args...);
-  return buf;
-}
-
-}  // namespace
 
 FaultInjector::FaultInjector(std::set<std::string> kinds, double every_s, double stop_s, double loss_pct, double loss_s,
                              std::uint64_t seed)

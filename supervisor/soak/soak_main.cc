@@ -23,6 +23,7 @@
 
 #include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/stop_signal.h"
@@ -34,15 +35,11 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using atc::fmt;
 
 /// Seconds of samples after the warm-up needed to judge a slope.
 constexpr double kMinSlopeSpanS = 60.0;
 
-std::string fmt(const char* format, auto... args) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf, format, args...);
-  return buf;
-}
 
 /// A private network namespace with its own loopback, so packet loss and
 /// every packet stay inside it. Must run before any thread is started.
