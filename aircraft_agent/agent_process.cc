@@ -1,5 +1,6 @@
 #include "aircraft_agent/agent_process.h"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include "aircraft_agent/state_inbox.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/surveillance/traffic_picture.h"
+#include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "idl/wire/mapping.h"
 #include "idl/wire/node.h"
@@ -18,6 +20,14 @@ namespace atc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// CPU time (user + system) of `clock`: this process (all its threads, the
+/// DDS ones too) or the calling thread, in ms.
+double cpu_ms(clockid_t clock) {
+  timespec t{};
+  ::clock_gettime(clock, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
 
 std::vector<std::pair<std::string, std::string>> properties_of(const wire::dds::DataReader* reader) {
   std::vector<std::pair<std::string, std::string>> props;
@@ -138,10 +148,19 @@ class Agent {
     }
     log(why + " after " + std::to_string(decisions_) + " decisions; sweeps rejected " +
         std::to_string(inbox_.rejected()) + ", samples from other processes dropped " + std::to_string(foreign_));
+    // Where this process's CPU went: starting (exec, libraries, model,
+    // participant, discovery, the wait for its aircraft) and flying (DDS
+    // traffic and deciding). atc_runtime_bench reads this line.
+    const double total = cpu_ms(CLOCK_PROCESS_CPUTIME_ID);
+    const double start = decisions_ > 0 ? cpu_at_first_decision_ms_ : total;
+    log(fmt("cpu %.1f ms: %.1f ms to the first decision, %.1f ms over %ld decisions, %.1f ms of it deciding", total,
+            start, total - start, decisions_, deciding_cpu_ms_));
     return 0;
   }
 
   void decide(std::int64_t k) {
+    if (decisions_ == 0) cpu_at_first_decision_ms_ = cpu_ms(CLOCK_PROCESS_CPUTIME_ID);
+    const double cpu0 = cpu_ms(CLOCK_THREAD_CPUTIME_ID);
     const auto t0 = Clock::now();
     // Feed the picture every step received since the last one, in order.
     const TrackReport* own = nullptr;
@@ -168,6 +187,7 @@ class Agent {
     a.agent_pid(static_cast<std::uint32_t>(::getpid()));
     a.agent_incarnation(o_.incarnation);
     a.decide_us(std::chrono::duration<float, std::micro>(Clock::now() - t0).count());
+    deciding_cpu_ms_ += cpu_ms(CLOCK_THREAD_CPUTIME_ID) - cpu0;
     advisories_.write(a);
     if (trace_) trace(k, d);
     decided_step_ = k;
@@ -207,6 +227,8 @@ class Agent {
   std::int64_t decided_step_ = -1;
   std::int64_t fed_step_ = -1;
   long decisions_ = 0;
+  double cpu_at_first_decision_ms_ = 0.0;
+  double deciding_cpu_ms_ = 0.0;  // this thread's, from the sweep to the advisory (not its write)
   long foreign_ = 0;
   int state_rejections_logged_ = 0;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_{nullptr, &std::fclose};

@@ -6,8 +6,10 @@
 //  2. the CPU time of the whole distributed run, advisory round-trip
 //     percentiles (sweep out -> advisory accepted), the peak RSS and CPU
 //     time of the agent processes;
-//  3. the floor of one process and one participant per aircraft: 30
-//     processes that only start and create and delete a DDS participant;
+//  3. two floors of one process per aircraft: 30 processes that only start
+//     and create and delete a DDS participant; and the agents' own CPU
+//     clocks (their last log line), split into starting, flying and
+//     deciding: their share of the DDS traffic alone, on 2 cores;
 //  4. the step time with 10, 50, 100 and 200 aircraft processes in the air
 //     at once (synthetic steady:N sector, plain policy).
 //
@@ -52,11 +54,42 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in, nullptr, false);
 }
 
+/// The agents' own account of their CPU (their last log line), summed.
+struct AgentCpu {
+  int agents = 0;
+  long decisions = 0;
+  double start_ms = 0;     // exec to the first decision
+  double flying_ms = 0;    // the first decision to the end
+  double deciding_ms = 0;  // of flying: from a sweep to its advisory, the write excluded
+};
+
+AgentCpu read_agent_cpu(const fs::path& agents_log) {
+  AgentCpu a;
+  std::ifstream in(agents_log);
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find(": cpu ");
+    double total = 0, start = 0, flying = 0, deciding = 0;
+    long decisions = 0;
+    if (at == std::string::npos ||
+        std::sscanf(line.c_str() + at, ": cpu %lf ms: %lf ms to the first decision, %lf ms over %ld decisions, %lf ms",
+                    &total, &start, &flying, &decisions, &deciding) != 5) {
+      continue;
+    }
+    ++a.agents;
+    a.decisions += decisions;
+    a.start_ms += start;
+    a.flying_ms += flying;
+    a.deciding_ms += deciding;
+  }
+  return a;
+}
+
 struct Distributed {
   double wall_s = 0;
   double cpu_s = 0;  // user + system CPU of every process of the run (supervisor and its children)
   double context_switches = 0;  // voluntary + involuntary, of the same processes
   nlohmann::json sim_stats, agent_stats;
+  AgentCpu agent_cpu;
   bool ok = false;
 };
 
@@ -104,6 +137,7 @@ Distributed run_distributed(const std::string& args, int domain, const fs::path&
   d.ok = rc == 0;
   d.sim_stats = read_json(out / "logs" / "sim_0000_stats.json");
   d.agent_stats = read_json(out / "logs" / "sim_0000_agents_stats.json");
+  d.agent_cpu = read_agent_cpu(out / "logs" / "sim_0000_agents.log");
   return d;
 }
 
@@ -182,6 +216,8 @@ int main(int argc, char** argv) {
   std::printf("%-9s %11s %13s %7s %9s %12s | %10s %10s %10s | %12s %12s %12s\n", "policy", "in-proc s", "distributed s",
               "ratio", "CPU s", "switches/adv", "rtt p50 ms", "rtt p90 ms", "rtt p99 ms", "agent RSS MB", "max RSS MB",
               "agent CPU ms");
+  AgentCpu dado_agents;    // of the last DA+DO run
+  double dado_inproc_s = 0;  // median
   for (const std::string policy : {"baseline", "da+do"}) {
     std::vector<double> inproc, dist, cpu, switches;
     Distributed last;
@@ -204,6 +240,10 @@ int main(int argc, char** argv) {
                 median(inproc), median(dist), median(dist) / median(inproc), median(cpu), median(switches), ms("p50"),
                 ms("p90"), ms("p99"),
                 mb("median"), mb("max"), last.agent_stats.value("/agent_cpu_ms/median"_json_pointer, 0.0));
+    if (policy == "da+do") {
+      dado_agents = last.agent_cpu;
+      dado_inproc_s = median(inproc);
+    }
   }
 
   {
@@ -218,6 +258,20 @@ int main(int argc, char** argv) {
     std::printf("%-9s %11.3f %13.2f %7.1f %9.2f   (30 processes at once that only start, create an agent's DDS\n"
                 "%-9s %11s %13s %7s %9s    participant and delete it: no endpoint, no message; in-proc = DA+DO)\n",
                 "floor", median(inproc), median(wall), median(wall) / median(inproc), median(cpu), "", "", "", "", "");
+  }
+  if (dado_agents.agents > 0 && dado_agents.decisions > 0) {
+    // The agents' DDS traffic while flying, on 2 cores, is a floor that no
+    // cheaper way of starting processes would lower.
+    const AgentCpu& a = dado_agents;
+    const double n = static_cast<double>(a.decisions);
+    const double traffic_s = (a.flying_ms - a.deciding_ms) / 1e3;
+    std::printf("the agents of the last DA+DO run, by their own CPU clocks: %d agents, %ld advisories\n"
+                "  starting (exec to the first decision): %.2f s in all, %.0f ms an agent\n"
+                "  flying: %.2f s in all, %.2f ms an advisory, of it %.2f ms deciding\n"
+                "  flying less deciding (the agents' side of the DDS traffic): %.2f s of CPU, so at least %.2f s of wall\n"
+                "  on 2 cores: %.1fx the in-process run by itself\n",
+                a.agents, a.decisions, a.start_ms / 1e3, a.start_ms / a.agents, a.flying_ms / 1e3, a.flying_ms / n,
+                a.deciding_ms / n, traffic_s, traffic_s / 2.0, traffic_s / 2.0 / std::max(dado_inproc_s, 1e-9));
   }
 
   std::printf("\nstep time with N aircraft processes in the air at once (steady:N:180 sector, plain policy, lockstep)\n");
