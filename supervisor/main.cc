@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cstdio>
 
 #include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/util/log.h"
@@ -52,7 +53,14 @@ int main(int argc, char** argv) {
       ->check(atc::finite_in(1.5, 3600.0));
   app.add_option("--wait-hosts", o.wait_hosts_s, "LAN: seconds to wait for the launchers at start")
       ->check(atc::finite_in(0.0, 3600.0));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ConfigError& e) {  // CLI11's text names the line, not the file
+    std::fprintf(stderr, "supervisor: --config %s: %s\n", app.get_config_ptr()->as<std::string>().c_str(), e.what());
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: stop every child, write nothing, exit 130
   try {

@@ -42,7 +42,8 @@ expect_usage time_scale_lockstep "--time-scale requires --realtime" --case B --p
   && ok "--out under a file: $(grep -o -- '--out .*' "$TMP/out_file.out" | cut -c1-100)" \
   || { fail "--out under a file: exit $code"; cat "$TMP/out_file.out"; }
 "$SUPERVISOR" --config "$TMP/bad.toml" --out "$TMP/out_toml" >"$TMP/toml.out" 2>&1; code=$?
-[ "$code" -ne 0 ] && grep -q "simulations" "$TMP/toml.out" && ok "unknown key in a config file is named" || fail "config file key: exit $code"
+[ "$code" -ne 0 ] && grep -q -- "--config .*bad.toml: .*simulations" "$TMP/toml.out" && ok "unknown key in a config file is named, with the file" \
+  || { fail "config file key: exit $code"; cat "$TMP/toml.out"; }
 for exe in "$SUPERVISOR" "$SIM" "$AGENT" "$RUNNER" "$BUILD/doda/atc_train"; do
   "$exe" --help >"$TMP/help" 2>&1 && grep -q "Usage" "$TMP/help" && ok "$(basename "$exe") --help" || fail "$(basename "$exe") --help"
 done
