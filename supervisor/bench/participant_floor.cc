@@ -1,8 +1,9 @@
 // atc_participant_floor: the least an aircraft_agent process can cost. It
 // starts (loading Fast DDS), creates the DDS participant an agent creates
-// (same QoS profile, same choice of participant id) and deletes it: no
-// endpoint, no message, no model. atc_runtime_bench starts 30 at once to
-// show the floor of one process and one participant per aircraft.
+// (same QoS profile, same choice of participant id) and ends the way an
+// agent ends, without deleting it (wire::exit_without_goodbye): no endpoint,
+// no message, no model. atc_runtime_bench starts 30 at once to show the
+// floor of one process and one participant per aircraft.
 //
 //   atc_participant_floor --domain 80 --qos deploy/qos/clean.xml --id-hint 7
 
@@ -24,11 +25,11 @@ int main(int argc, char** argv) {
   app.add_option("--id-hint", id_hint, "Where the search for a free participant id starts (agents: their aircraft id)");
   CLI11_PARSE(app, argc, argv);
   try {
-    const atc::wire::Node node({.domain_id = domain, .qos_profile = qos, .name = "participant_floor",
-                                .id_search_start = id_hint});
+    // Never destroyed, as an agent's: the process ends without the goodbye.
+    new atc::wire::Node({.domain_id = domain, .qos_profile = qos, .name = "participant_floor", .id_search_start = id_hint});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "atc_participant_floor: %s\n", e.what());
     return 1;
   }
-  return 0;
+  atc::wire::exit_without_goodbye(0);
 }

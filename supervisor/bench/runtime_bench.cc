@@ -7,7 +7,7 @@
 //     percentiles (sweep out -> advisory accepted), the peak RSS and CPU
 //     time of the agent processes;
 //  3. two floors of one process per aircraft: 30 processes that only start
-//     and create and delete a DDS participant; and the agents' own CPU
+//     and create an agent's DDS participant; and the agents' own CPU
 //     clocks (their last log line), split into starting, flying and
 //     deciding: their share of the DDS traffic alone, on 2 cores;
 //  4. the step time with 10, 50, 100 and 200 aircraft processes in the air
@@ -143,7 +143,8 @@ Distributed run_distributed(const std::string& args, int domain, const fs::path&
 
 /// The floor of one process and one participant per aircraft: `n`
 /// atc_participant_floor processes started at once (each: exec, Fast DDS
-/// loaded, an agent's participant created and deleted), until all have ended.
+/// loaded, an agent's participant created, the end an agent has), until all
+/// have ended.
 Usage participant_floor(int n, int domain, const fs::path& log, double& wall_s) {
   const std::string exe = atc::build_executable("supervisor/atc_participant_floor");
   const std::string qos = atc::wire::resolve_qos_profile("");
@@ -217,6 +218,7 @@ int main(int argc, char** argv) {
               "ratio", "CPU s", "switches/adv", "rtt p50 ms", "rtt p90 ms", "rtt p99 ms", "agent RSS MB", "max RSS MB",
               "agent CPU ms");
   AgentCpu dado_agents;    // of the last DA+DO run
+  double dado_sim_cpu_s = 0;  // airspace_sim's CPU in that run
   double dado_inproc_s = 0;  // median
   for (const std::string policy : {"baseline", "da+do"}) {
     std::vector<double> inproc, dist, cpu, switches;
@@ -242,6 +244,7 @@ int main(int argc, char** argv) {
                 mb("median"), mb("max"), last.agent_stats.value("/agent_cpu_ms/median"_json_pointer, 0.0));
     if (policy == "da+do") {
       dado_agents = last.agent_cpu;
+      dado_sim_cpu_s = last.agent_stats.value("sim_cpu_ms", 0.0) / 1e3;
       dado_inproc_s = median(inproc);
     }
   }
@@ -256,7 +259,7 @@ int main(int argc, char** argv) {
       stop_if_asked(stop, tmp_dir);
     }
     std::printf("%-9s %11.3f %13.2f %7.1f %9.2f   (30 processes at once that only start, create an agent's DDS\n"
-                "%-9s %11s %13s %7s %9s    participant and delete it: no endpoint, no message; in-proc = DA+DO)\n",
+                "%-9s %11s %13s %7s %9s    participant and end as an agent ends: no endpoint, no message; in-proc = DA+DO)\n",
                 "floor", median(inproc), median(wall), median(wall) / median(inproc), median(cpu), "", "", "", "", "");
   }
   if (dado_agents.agents > 0 && dado_agents.decisions > 0) {
@@ -269,9 +272,12 @@ int main(int argc, char** argv) {
                 "  starting (exec to the first decision): %.2f s in all, %.0f ms an agent\n"
                 "  flying: %.2f s in all, %.2f ms an advisory, of it %.2f ms deciding\n"
                 "  flying less deciding (the agents' side of the DDS traffic): %.2f s of CPU, so at least %.2f s of wall\n"
-                "  on 2 cores: %.1fx the in-process run by itself\n",
+                "  on 2 cores: %.1fx the in-process run by itself; with airspace_sim's CPU (%.2f s, its start included)\n"
+                "  at least %.2f s of wall: %.1fx\n",
                 a.agents, a.decisions, a.start_ms / 1e3, a.start_ms / a.agents, a.flying_ms / 1e3, a.flying_ms / n,
-                a.deciding_ms / n, traffic_s, traffic_s / 2.0, traffic_s / 2.0 / std::max(dado_inproc_s, 1e-9));
+                a.deciding_ms / n, traffic_s, traffic_s / 2.0, traffic_s / 2.0 / std::max(dado_inproc_s, 1e-9),
+                dado_sim_cpu_s, (traffic_s + dado_sim_cpu_s) / 2.0,
+                (traffic_s + dado_sim_cpu_s) / 2.0 / std::max(dado_inproc_s, 1e-9));
   }
 
   std::printf("\nstep time with N aircraft processes in the air at once (steady:N:180 sector, plain policy, lockstep)\n");
