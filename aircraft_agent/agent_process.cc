@@ -85,9 +85,14 @@ class Agent {
       if (inbox_.latest_step() < 0 && Clock::now() - start > std::chrono::duration<double>(o_.first_sweep_timeout_s)) {
         eprosima::fastdds::dds::SubscriptionMatchedStatus matched;
         sweeps_.raw()->get_subscription_matched_status(matched);
+        eprosima::fastdds::dds::SampleLostStatus lost;
+        sweeps_.raw()->get_sample_lost_status(lost);
+        eprosima::fastdds::dds::SampleRejectedStatus rejected;
+        sweeps_.raw()->get_sample_rejected_status(rejected);
         log("no radar sweep from the simulator within " + std::to_string(o_.first_sweep_timeout_s) +
-            " s (the sweep reader is matched with " + std::to_string(matched.current_count) +
-            " writers); leaving for a replacement");
+            " s (the sweep reader is matched with " + std::to_string(matched.current_count) + " writers; samples lost " +
+            std::to_string(lost.total_count) + ", rejected " + std::to_string(rejected.total_count) +
+            "; sweeps from other processes dropped " + std::to_string(foreign_) + "); leaving for a replacement");
         return 4;
       }
       if (decisions_ == 0 && Clock::now() - start > std::chrono::duration<double>(o_.start_timeout_s)) {

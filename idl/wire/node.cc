@@ -37,8 +37,8 @@ std::array<std::uint16_t, 2> unicast_ports(const eprosima::fastrtps::rtps::PortP
 bool ports_free(const std::array<std::uint16_t, 2>& ports) { return udp_port_free(ports[0]) && udp_port_free(ports[1]); }
 
 /// Whether this process has a UDP socket bound to `port`. Fast DDS creates a
-/// participant even when it could bind none of its unicast ports, and such
-/// a participant is never found; this tells.
+/// participant even when it could not bind its unicast ports, and such a
+/// participant is never found or never receives data; this tells.
 bool own_socket_on(std::uint16_t port) {
   DIR* dir = ::opendir("/proc/self/fd");
   if (dir == nullptr) return true;  // cannot tell
@@ -79,11 +79,16 @@ Node::Node(const NodeOptions& options) : options_(options) {
   if (options.adjust_participant) options.adjust_participant(qos);
   if (options.on_peer_event) peer_log_ = std::make_unique<PeerLog>(options.on_peer_event);
   // Creates the participant on `id`; false if another process bound its ports first.
+  // Both ports are checked: two processes starting on one id at once can
+  // each win one of them, and the one left with the metatraffic port alone
+  // discovers its peers but never receives a sample (seen: an agent matched
+  // with the simulator's sweep writer that got no sweep in 30 s).
   const auto create = [&](int id) {
     wire.participant_id = id;
     // No status through the listener: readers' data is waited for in Waiter.
     participant_ = factory->create_participant(options.domain_id, qos, peer_log_.get(), dds::StatusMask::none());
-    if (participant_ != nullptr && !own_socket_on(unicast_ports(wire.port, options.domain_id, id)[0])) {
+    const auto ports = unicast_ports(wire.port, options.domain_id, id);
+    if (participant_ != nullptr && !(own_socket_on(ports[0]) && own_socket_on(ports[1]))) {
       factory->delete_participant(participant_);
       participant_ = nullptr;
       return false;
