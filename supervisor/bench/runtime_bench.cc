@@ -19,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <csignal>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -100,11 +101,15 @@ struct TempDir {
 
 // SIGINT/SIGTERM: the running supervisor gets the signal too (same process
 // group) and stops its run; the benchmark then removes its temp directory.
+// So it does when its output is gone (`| head`: SIGPIPE is ignored, and the
+// failed write marks stdout).
 void stop_if_asked(const std::atomic<bool>& stop, const TempDir& tmp) {
-  if (!stop.load()) return;
-  std::fprintf(stderr, "runtime_bench: stopped; removed %s\n", tmp.path.c_str());
+  std::fflush(stdout);
+  if (!stop.load() && !std::ferror(stdout)) return;
+  std::fprintf(stderr, "runtime_bench: %s; removed %s\n", stop.load() ? "stopped" : "its output is closed",
+               tmp.path.c_str());
   fs::remove_all(tmp.path);
-  std::exit(130);
+  std::exit(stop.load() ? 130 : 141);  // 141: as a shell reports a SIGPIPE death
 }
 
 struct Usage {
@@ -199,6 +204,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured, also in a file
   const std::atomic<bool>& stop = atc::stop_on_signals();
+  std::signal(SIGPIPE, SIG_IGN);  // a closed output is noticed by stop_if_asked(), which cleans up
   const TempDir tmp_dir{fs::temp_directory_path() / ("atc_runtime_bench_" + std::to_string(::getpid()))};
   const fs::path& tmp = tmp_dir.path;
   fs::create_directories(tmp);
