@@ -8,6 +8,7 @@ add_library(atc_doda STATIC
   nn/small_matmul.cc
   train/ppo.cc
   train/rollout.cc
+  train/checkpoint.cc
   train/trainer.cc
   voting/doda_config.cc
   voting/doda_policy.cc

@@ -3,6 +3,7 @@
 /// Adam (Kingma & Ba) over a flat parameter vector.
 
 #include <cmath>
+#include <utility>
 
 #include "doda/nn/parameters.h"
 
@@ -15,10 +16,19 @@ struct AdamConfig {
   double epsilon = 1e-7;  // the Keras default of the original
 };
 
+/// What Adam accumulates: first and second moment estimates and the step.
+struct AdamState {
+  nn::Vector<float> m, v;
+  long t = 0;
+};
+
 class Adam final {
  public:
   Adam(Eigen::Index size, AdamConfig config)
       : config_(config), m_(nn::Vector<float>::Zero(size)), v_(nn::Vector<float>::Zero(size)) {}
+  /// Continues from a saved state (a resumed training run).
+  Adam(AdamConfig config, AdamState state)
+      : config_(config), m_(std::move(state.m)), v_(std::move(state.v)), t_(state.t) {}
 
   /// params -= lr * m_hat / (sqrt(v_hat) + eps)
   void step(nn::Vector<float>& params, const nn::Vector<float>& grad) {
@@ -34,6 +44,7 @@ class Adam final {
   }
 
   long steps() const { return t_; }
+  AdamState state() const { return {m_, v_, t_}; }
   /// Changes the step size (annealing); the moment estimates are kept.
   void set_learning_rate(double lr) { config_.learning_rate = lr; }
 

@@ -2,6 +2,7 @@
 // density) and keeps the model of the best rolling mean score.
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -9,6 +10,7 @@
 
 #include "airspace_sim/runner/cli_options.h"
 #include "airspace_sim/scenario/scenario_error.h"
+#include "airspace_sim/util/stop_signal.h"
 #include "doda/nn/model_file.h"
 #include "doda/train/trainer.h"
 
@@ -54,6 +56,8 @@ int main(int argc, char** argv) {
   app.add_option("--clip", c.ppo.clip, "PPO clip range")->check(atc::finite_in(0.01, 1.0));
   app.add_option("--init", c.init_model, "Continue from this model file");
   app.add_option("--out", c.out_dir, "Output directory")->required();
+  app.add_flag("--resume", c.resume,
+               "Continue the run whose checkpoint is in --out (same options); without one, start it");
   bool quiet = false;
   app.add_flag("--quiet", quiet, "No per-update line");
   CLI11_PARSE(app, argc, argv);
@@ -61,6 +65,8 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     atc::check_seed_span(c.episode_seed_base, c.episodes, "--episode-seed-base", "--episodes");
+    // SIGINT/SIGTERM: stop after the current update with a checkpoint.
+    std::atomic<bool>& stop_requested = atc::stop_on_signals();
     const atc::train::TrainResult r = atc::train::train(c, [&](const atc::train::TrainProgress& p) {
       if (quiet) return;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -68,7 +74,12 @@ int main(int argc, char** argv) {
                   p.episodes_done, p.last_score, p.rolling_mean, p.best_rolling_mean, p.last_update.policy_loss,
                   p.last_update.value_loss, p.last_update.entropy, p.last_update.approx_kl, p.last_update.clip_fraction, s);
       std::fflush(stdout);
-    });
+    }, [&] { return stop_requested.load(); });
+    if (r.episodes < c.episodes) {
+      std::printf("stopped at episode %ld of %ld; checkpoint in %s (continue with --resume)\n", r.episodes, c.episodes,
+                  c.out_dir.c_str());
+      return stop_requested.load() ? 130 : 0;
+    }
     std::printf("trained %ld episodes; best rolling mean %.3f at episode %ld -> %s\n", r.episodes, r.best_rolling_mean,
                 r.best_at_episode, r.best_model_path.c_str());
   } catch (const atc::ScenarioError& e) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -14,6 +15,7 @@
 #include "airspace_sim/util/format.h"
 #include "airspace_sim/util/output_dir.h"
 #include "doda/nn/model_file.h"
+#include "doda/train/checkpoint.h"
 
 namespace atc::train {
 namespace {
@@ -52,9 +54,24 @@ void plot(const std::string& dir) {
   }
 }
 
+// The keys whose values differ between two train_config.json texts, but for
+// the source revision (a run may resume at a later revision).
+std::string config_differences(const std::string& saved, const std::string& now) {
+  nlohmann::json a = nlohmann::json::parse(saved), b = nlohmann::json::parse(now);
+  std::string out;
+  for (auto it = b.begin(); it != b.end(); ++it) {
+    if (it.key() == "source_revision") continue;
+    if (!a.contains(it.key()) || a[it.key()] != it.value())
+      out += (out.empty() ? "" : ", ") + it.key() + " (checkpoint: " + (a.contains(it.key()) ? a[it.key()].dump() : "none") +
+             ", now: " + it.value().dump() + ")";
+  }
+  return out;
+}
+
 }  // namespace
 
-TrainResult train(const TrainConfig& c, const std::function<void(const TrainProgress&)>& progress) {
+TrainResult train(const TrainConfig& c, const std::function<void(const TrainProgress&)>& progress,
+                  const std::function<bool()>& stop) {
   if (c.episodes < 1) throw std::invalid_argument("--episodes must be at least 1");
   if (c.episodes_per_update < 1) throw std::invalid_argument("--episodes-per-update must be at least 1");
   if (c.threads < 1 || c.threads > 64) throw std::invalid_argument("--threads must be in [1, 64]");
@@ -85,7 +102,19 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
                {"value_coef", c.ppo.value_coef}, {"minibatch", c.ppo.minibatch}, {"epochs", c.ppo.epochs},
                {"gamma", c.ppo.gamma}, {"lambda", c.ppo.lambda}, {"max_grad_norm", c.ppo.max_grad_norm},
                {"dropout_p", c.ppo.dropout_p}};
-  write_file_atomically(c.out_dir + "/train_config.json", cj.dump(2) + "\n");
+  const std::string config_json = cj.dump(2) + "\n";
+  const std::string checkpoint_path = c.out_dir + "/" + kCheckpointFile;
+  std::optional<TrainCheckpoint> resumed;
+  if (std::filesystem::exists(checkpoint_path)) {
+    if (!c.resume)
+      throw std::invalid_argument(c.out_dir + " holds a training checkpoint (" + kCheckpointFile +
+                                  "); pass --resume to continue that run, or choose another --out");
+    resumed = load_checkpoint(checkpoint_path);
+    const std::string diff = config_differences(resumed->config_json, config_json);
+    if (!diff.empty())
+      throw std::invalid_argument(checkpoint_path + " was made with another configuration: " + diff);
+  }
+  write_file_atomically(c.out_dir + "/train_config.json", config_json);
 
   std::string curve =
       "episode,seed,score,los_events,speed_changes,rolling_mean,update,policy_loss,value_loss,entropy,approx_kl,"
@@ -96,9 +125,37 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
   result.best_rolling_mean = -1.0;
   result.best_model_path = c.out_dir + "/best.model";
   TrainProgress prog;
-  const auto t0 = std::chrono::steady_clock::now();
   long episode = 0;
-  for (long update = 0; episode < c.episodes; ++update) {
+  long update = 0;
+  if (resumed) {
+    episode = resumed->episode;
+    update = resumed->update;
+    window.assign(resumed->window.begin(), resumed->window.end());
+    window_sum = resumed->window_sum;
+    result.best_rolling_mean = resumed->best_rolling_mean;
+    result.best_at_episode = resumed->best_at_episode;
+    curve = resumed->curve_csv;
+    params = std::move(resumed->parameters);
+    adam = Adam(c.ppo.adam, std::move(resumed->adam));
+    prog.rolling_mean = window.empty() ? 0.0 : window_sum / static_cast<double>(window.size());
+    prog.last_score = window.empty() ? 0.0 : window.back();
+  }
+  const auto save_state = [&] {
+    TrainCheckpoint k;
+    k.episode = episode;
+    k.update = update;
+    k.window.assign(window.begin(), window.end());
+    k.window_sum = window_sum;
+    k.best_rolling_mean = result.best_rolling_mean;
+    k.best_at_episode = result.best_at_episode;
+    k.config_json = config_json;
+    k.curve_csv = curve;
+    k.parameters = params;
+    k.adam = adam.state();
+    save_checkpoint(checkpoint_path, k);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  for (; episode < c.episodes; ) {
     const int count = static_cast<int>(std::min<long>(c.episodes_per_update, c.episodes - episode));
     std::vector<Episode> batch(static_cast<std::size_t>(count));
     {
@@ -157,9 +214,12 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
     prog.episodes_done = episode;
     prog.best_rolling_mean = result.best_rolling_mean;
     prog.last_update = st;
-    if (progress) progress(prog);
+    ++update;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (c.time_limit_s > 0.0 && elapsed > c.time_limit_s) break;
+    const bool stopping = (c.time_limit_s > 0.0 && elapsed > c.time_limit_s) || (stop && stop());
+    if (stopping || episode >= c.episodes || update % c.checkpoint_every == 0) save_state();
+    if (progress) progress(prog);
+    if (stopping) break;
   }
   nn::save_model(c.out_dir + "/last.model", {model_info(c, *sector, episode, prog.rolling_mean), params});
   plot(c.out_dir);

@@ -5,8 +5,10 @@
 /// mean score (the original's 150-episode criterion).
 ///
 /// Output directory: learning_curve.csv (one row per episode), best.model
-/// (highest rolling mean), last.model, train_config.json; learning_curve.png
-/// when gnuplot is installed.
+/// (highest rolling mean), last.model, train_config.json, checkpoint.bin
+/// (checkpoint.h: written every few updates and when the run stops);
+/// learning_curve.png when gnuplot is installed. A resumed run gives the
+/// same files as one that never stopped.
 
 #include <cstdint>
 #include <functional>
@@ -31,6 +33,8 @@ struct TrainConfig {
   double final_learning_rate = 1e-5;       // linear from ppo.adam.learning_rate to this; < 0: constant
   std::string out_dir = "runs/train";
   std::string init_model;                  // optional: continue from this model
+  bool resume = false;                     // continue out_dir's checkpoint if it has one
+  int checkpoint_every = 10;               // updates between checkpoints
   std::string source_revision;
   RewardConfig reward;
   ObservationConfig observation;
@@ -52,7 +56,11 @@ struct TrainResult {
   std::string best_model_path;
 };
 
-/// Trains; calls `progress` after every update. Throws on bad input.
-TrainResult train(const TrainConfig& config, const std::function<void(const TrainProgress&)>& progress = {});
+/// Trains; calls `progress` after every update and stops early, with a
+/// checkpoint, after the update in which `stop` returns true. Throws on bad
+/// input, on a checkpoint in out_dir without `resume`, and on one made
+/// under another configuration.
+TrainResult train(const TrainConfig& config, const std::function<void(const TrainProgress&)>& progress = {},
+                  const std::function<bool()>& stop = {});
 
 }  // namespace atc::train

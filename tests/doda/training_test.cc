@@ -9,6 +9,8 @@
 #include "airspace_sim/scenario/scenario_file.h"
 #include "doda/catalog/policy_catalog.h"
 #include "doda/nn/model_file.h"
+#include "airspace_sim/util/atomic_file.h"
+#include "doda/train/checkpoint.h"
 #include "doda/train/trainer.h"
 
 namespace atc {
@@ -40,6 +42,68 @@ TEST(Training, SameSeedAndThreadsGiveTheSameWeights) {
   const auto c = train_briefly(4, 2, "t_c");
   EXPECT_NE(a.flat(), c.flat());
   EXPECT_NE(a.flat(), nn::glorot_init(3).flat());  // it did learn something
+}
+
+train::TrainConfig tiny_config(const std::string& name) {
+  train::TrainConfig c;
+  c.seed = 5;
+  c.episodes = 4;
+  c.episodes_per_update = 1;
+  c.rolling_window = 2;
+  c.checkpoint_every = 1;
+  c.ppo.minibatch = 128;
+  c.ppo.epochs = 1;
+  c.out_dir = (fs::path(::testing::TempDir()) / name).string();
+  fs::remove_all(c.out_dir);
+  return c;
+}
+
+TEST(Training, StoppedAndResumedEqualsUninterrupted) {
+  const train::TrainConfig whole = tiny_config("t_whole");
+  train::train(whole);
+
+  train::TrainConfig part = tiny_config("t_part");
+  int updates = 0;
+  const train::TrainResult stopped = train::train(part, [&](const train::TrainProgress&) { ++updates; },
+                                                  [&] { return updates >= 1; });  // stop after update 2
+  EXPECT_EQ(stopped.episodes, 2);
+  // A second start without --resume is refused rather than overwriting.
+  EXPECT_THROW(train::train(part), std::invalid_argument);
+  part.resume = true;
+  const train::TrainResult resumed = train::train(part);
+  EXPECT_EQ(resumed.episodes, 4);
+
+  for (const char* f : {"learning_curve.csv", "train_config.json"})
+    EXPECT_EQ(read_file(whole.out_dir + "/" + f), read_file(part.out_dir + "/" + f)) << f;
+  for (const char* f : {"last.model", "best.model"})
+    EXPECT_EQ(nn::load_model(whole.out_dir + "/" + f).parameters.flat(),
+              nn::load_model(part.out_dir + "/" + f).parameters.flat())
+        << f;
+
+  // Another configuration cannot continue the run.
+  train::TrainConfig other = part;
+  other.ppo.epochs = 2;
+  try {
+    train::train(other);
+    ADD_FAILURE() << "resumed under another configuration";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ppo"), std::string::npos) << e.what();
+  }
+  fs::remove_all(whole.out_dir);
+  fs::remove_all(part.out_dir);
+}
+
+TEST(TrainCheckpoint, RefusesACorruptedFile) {
+  const train::TrainConfig c = tiny_config("t_corrupt");
+  train::train(c);
+  const std::string path = c.out_dir + "/" + train::kCheckpointFile;
+  std::string bytes = read_file(path);
+  bytes[bytes.size() / 2] ^= 0x40;
+  write_file_atomically(path, bytes);
+  EXPECT_THROW(train::load_checkpoint(path), std::runtime_error);
+  write_file_atomically(path, bytes.substr(0, 100));
+  EXPECT_THROW(train::load_checkpoint(path), std::runtime_error);
+  fs::remove_all(c.out_dir);
 }
 
 TEST(ShippedModel, LoadsAndBeatsHoldOnCaseA) {
