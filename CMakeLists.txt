@@ -79,6 +79,8 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/supervisor/CMakeLists.txt)
   add_subdirectory(supervisor)
 endif()
+# Programs above every library: the in-process runner and the experiment tool.
+add_subdirectory(tools)
 if(ATC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

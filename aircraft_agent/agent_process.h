@@ -11,7 +11,8 @@
 #include <cstdint>
 #include <string>
 
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
+#include "doda/catalog/policy_catalog.h"
 
 namespace atc {
 

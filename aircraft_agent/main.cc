@@ -5,11 +5,13 @@
 #include <atomic>
 
 #include "aircraft_agent/agent_process.h"
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/stop_signal.h"
+#include "doda/catalog/policy_options.h"
 #include "doda/nn/model_file.h"
+#include "idl/wire/dds_options.h"
 #include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
 
@@ -23,8 +25,8 @@ int main(int argc, char** argv) {
   atc::add_policy_options(app, o.policy);
   atc::add_seed_option(app, o.seed, "The simulation's seed (keys every random draw)");
   app.add_option("--run-id", o.run_id, "Identifier of the simulation on the wire")->required();
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
-  app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
+  atc::wire::add_domain_option(app, o.domain);
+  atc::wire::add_qos_option(app, qos);
   app.add_option("--start-timeout", o.start_timeout_s, "Seconds to wait for the aircraft to appear")->check(atc::finite_positive());
   app.add_option("--first-sweep-timeout", o.first_sweep_timeout_s,
                  "Seconds to wait for the simulator's first radar sweep before leaving (exit 4) for a replacement")

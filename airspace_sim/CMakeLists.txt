@@ -1,5 +1,6 @@
-# airspace_sim: the simulation core (no DDS), the in-process runner and,
-# for the distributed runtime, the airspace_sim process.
+# airspace_sim: the simulation core (no DDS) and, for the distributed
+# runtime, the airspace_sim process (core + idl/wire, no neural network).
+# The programs that fly policies (atc_run, atc_experiment) live in tools/.
 add_library(atc_airspace STATIC
   detection/conflict_probe.cc
   detection/separation.cc
@@ -18,7 +19,6 @@ add_library(atc_airspace STATIC
   scenario/overrides.cc
   scenario/scenario_error.cc
   scenario/scenario_file.cc
-  scenario/spawn_schedule.cc
   scenario/synthetic.cc
   scenario/validate.cc
   sector/sector.cc
@@ -27,6 +27,7 @@ add_library(atc_airspace STATIC
   surveillance/surveillance_model.cc
   surveillance/traffic_picture.cc
   traffic/kinematics.cc
+  traffic/spawn_schedule.cc
   traffic/performance.cc
   util/atomic_file.cc
   util/mapped_file.cc
@@ -40,12 +41,9 @@ target_link_libraries(atc_airspace
   PUBLIC atc_root_include Eigen3::Eigen Boost::headers
   PRIVATE atc_warnings yaml-cpp nlohmann_json::nlohmann_json)
 
-# Command-line options shared by every executable.
-add_library(atc_cli STATIC runner/cli_options.cc)
-target_link_libraries(atc_cli PUBLIC atc_doda CLI11::CLI11 PRIVATE atc_warnings)
-
-add_executable(atc_run runner/main.cc)
-target_link_libraries(atc_run PRIVATE atc_airspace atc_doda atc_cli atc_wire Threads::Threads atc_warnings)
+# Command-line options shared by every executable (sector, seeds, checks).
+add_library(atc_cli STATIC cli/options.cc)
+target_link_libraries(atc_cli PUBLIC atc_airspace CLI11::CLI11 PRIVATE atc_warnings)
 
 add_executable(atc_core_bench bench/core_bench.cc)
 target_link_libraries(atc_core_bench PRIVATE atc_airspace atc_warnings)
@@ -55,9 +53,3 @@ add_library(atc_sim_parts STATIC app/sim_process.cc app/advisory_inbox.cc)
 target_link_libraries(atc_sim_parts PUBLIC atc_wire atc_cli PRIVATE nlohmann_json::nlohmann_json atc_warnings)
 add_executable(airspace_sim app/main.cc)
 target_link_libraries(airspace_sim PRIVATE atc_sim_parts atc_warnings)
-
-# atc_experiment: grids of runs, tables, paired tests, plots.
-add_executable(atc_experiment experiment/main.cc experiment/experiment_spec.cc experiment/cell_runner.cc
-               experiment/report.cc)
-target_link_libraries(atc_experiment PRIVATE atc_airspace atc_doda atc_cli atc_wire atc_supervisor
-                      yaml-cpp nlohmann_json::nlohmann_json Threads::Threads atc_warnings)

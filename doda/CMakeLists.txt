@@ -19,6 +19,10 @@ add_library(atc_doda STATIC
 set_source_files_properties(nn/small_matmul.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")
 target_link_libraries(atc_doda PUBLIC atc_airspace PRIVATE atc_warnings nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
 
+# The policy's command-line options, for the programs that fly policies.
+add_library(atc_policy_cli STATIC catalog/policy_options.cc)
+target_link_libraries(atc_policy_cli PUBLIC atc_doda CLI11::CLI11 PRIVATE atc_warnings)
+
 add_executable(atc_train train/train_main.cc)
 target_link_libraries(atc_train PRIVATE atc_doda atc_cli atc_warnings)
 

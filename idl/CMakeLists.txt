@@ -37,10 +37,11 @@ set_target_properties(atc_msg PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The DDS layer every process shares: participant and topics from the QoS
 # profile, typed readers and writers, sample <-> core-type mapping, checks.
 add_library(atc_wire STATIC
+  wire/dds_options.cc
   wire/mapping.cc
   wire/node.cc
   wire/peer_log.cc
   wire/qos_profile.cc
   wire/sample_checks.cc
 )
-target_link_libraries(atc_wire PUBLIC atc_msg atc_airspace PRIVATE tinyxml2::tinyxml2 atc_warnings)
+target_link_libraries(atc_wire PUBLIC atc_msg atc_airspace CLI11::CLI11 PRIVATE tinyxml2::tinyxml2 atc_warnings)

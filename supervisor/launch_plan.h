@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "airspace_sim/scenario/spawn_schedule.h"
+#include "airspace_sim/traffic/spawn_schedule.h"
 
 namespace atc {
 

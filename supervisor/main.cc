@@ -5,9 +5,11 @@
 #include <atomic>
 #include <cstdio>
 
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/stop_signal.h"
+#include "doda/catalog/policy_options.h"
+#include "idl/wire/dds_options.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/supervisor.h"
 
@@ -23,8 +25,8 @@ int main(int argc, char** argv) {
   atc::add_policy_options(app, o.policy);
   app.add_option("--sims", o.simulations, "Number of simulations")->check(CLI::Range(1, 1000000));
   atc::add_seed_option(app, o.seed, "Seed of the first simulation; simulation i uses seed + i");
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
-  app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
+  atc::wire::add_domain_option(app, o.domain);
+  atc::wire::add_qos_option(app, qos);
   auto* realtime = app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
   app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second")
       ->check(atc::finite_in(0.01, 10000.0))

@@ -11,11 +11,12 @@
 #include <thread>
 
 #include "airspace_sim/random/counter_rng.h"
-#include "airspace_sim/scenario/spawn_schedule.h"
+#include "airspace_sim/traffic/spawn_schedule.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
-#include "supervisor/child_process.h"
+#include "doda/catalog/policy_options.h"
+#include "supervisor/process/child_process.h"
 
 namespace atc {
 namespace {

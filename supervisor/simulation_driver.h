@@ -26,7 +26,7 @@
 #include "idl/wire/node.h"
 #include "supervisor/lan/launch_client.h"
 #include "supervisor/launch_plan.h"
-#include "supervisor/managed_process.h"
+#include "supervisor/process/managed_process.h"
 #include "supervisor/result_collector.h"
 #include "supervisor/supervisor.h"
 

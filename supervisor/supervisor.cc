@@ -14,7 +14,7 @@
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/progress_bar.h"
 #include "idl/wire/node.h"
-#include "supervisor/child_process.h"
+#include "supervisor/process/child_process.h"
 #include "supervisor/lan/launch_client.h"
 #include "supervisor/run_state.h"
 #include "supervisor/simulation_driver.h"

@@ -16,8 +16,9 @@
 #include <string>
 
 #include "airspace_sim/episode/simulation_result.h"
-#include "airspace_sim/runner/cli_options.h"
-#include "supervisor/managed_process.h"
+#include "airspace_sim/cli/options.h"
+#include "doda/catalog/policy_catalog.h"
+#include "supervisor/process/managed_process.h"
 
 namespace atc {
 

@@ -21,7 +21,7 @@ add_executable(atc_unit_tests
   doda/training_test.cc
   idl/round_trip_test.cc
 )
-target_link_libraries(atc_unit_tests PRIVATE atc_airspace atc_doda atc_cli atc_msg GTest::gtest_main atc_warnings)
+target_link_libraries(atc_unit_tests PRIVATE atc_airspace atc_doda atc_cli atc_policy_cli atc_msg GTest::gtest_main atc_warnings)
 
 # Unit tests of the runtime's parts (DDS types; real participants only in
 # the participant-id and sweep-size tests, each on its own domain).
@@ -76,3 +76,8 @@ endforeach()
 # distributed = in-process.
 add_test(NAME experiment.pipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment/pipeline_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(experiment.pipeline PROPERTIES TIMEOUT 600)
+
+# The architecture: no two source folders include each other, directly or
+# through others; and the check itself finds a cycle planted in a copy.
+add_test(NAME layout.no_include_cycle COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/include_cycles.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layout.cycle_detected COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout/cycle_detected_test.sh)

@@ -6,10 +6,11 @@
 #include <iostream>
 
 #include "airspace_sim/app/sim_process.h"
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/stop_signal.h"
+#include "idl/wire/dds_options.h"
 #include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
 
@@ -21,8 +22,8 @@ int main(int argc, char** argv) {
   atc::add_scenario_options(app, o.scenario);
   atc::add_seed_option(app, o.seed, "Simulation seed (spawn schedule, all random draws)");
   app.add_option("--run-id", o.run_id, "Identifier of this simulation on the wire")->required();
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
-  app.add_option("--qos", qos, std::string("QoS profile file (default $") + atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
+  atc::wire::add_domain_option(app, o.domain);
+  atc::wire::add_qos_option(app, qos);
   auto* realtime = app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
   app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second (x1, x10, ...)")
       ->check(atc::finite_in(0.01, 10000.0))

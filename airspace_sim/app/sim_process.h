@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <string>
 
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 
 namespace atc {
 

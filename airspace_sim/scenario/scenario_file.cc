@@ -16,7 +16,7 @@
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/synthetic.h"
 #include "airspace_sim/scenario/validate.h"
-#include "airspace_sim/util/yaml_reader.h"
+#include "airspace_sim/scenario/yaml_reader.h"
 
 namespace atc {
 namespace {

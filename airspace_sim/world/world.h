@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "airspace_sim/detection/separation.h"
-#include "airspace_sim/scenario/spawn_schedule.h"
+#include "airspace_sim/traffic/spawn_schedule.h"
 #include "airspace_sim/sector/sector.h"
 #include "airspace_sim/surveillance/track_report.h"
 #include "airspace_sim/traffic/action.h"

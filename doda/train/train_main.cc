@@ -8,7 +8,7 @@
 #include <iostream>
 #include <memory>
 
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "doda/nn/model_file.h"

@@ -14,14 +14,15 @@
 #include <string>
 
 #include "idl/wire/node.h"
+#include "idl/wire/dds_options.h"
 
 int main(int argc, char** argv) {
   int domain = 0;
   std::string qos;
   std::uint32_t id_hint = 0;
   CLI::App app{"atc_participant_floor: start, create an agent's DDS participant, end as an agent ends (a benchmark floor)."};
-  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, atc::wire::kMaxDomainId));
-  app.add_option("--qos", qos, "QoS profile file")->required()->check(CLI::ExistingFile);
+  atc::wire::add_domain_option(app, domain);
+  atc::wire::add_qos_option(app, qos, "QoS profile file")->required()->check(CLI::ExistingFile);
   app.add_option("--id-hint", id_hint, "Where the search for a free participant id starts (agents: their aircraft id)");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -36,8 +36,9 @@
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "doda/catalog/policy_catalog.h"
+#include "idl/wire/dds_options.h"
 #include "idl/wire/qos_profile.h"
-#include "supervisor/child_process.h"
+#include "supervisor/process/child_process.h"
 
 namespace {
 
@@ -199,7 +200,7 @@ int main(int argc, char** argv) {
   app.add_option("--scale", scale, "Aircraft processes in the air at once for the step-time table")
       ->delimiter(',')
       ->check(CLI::Range(1, 240));
-  app.add_option("--domain", domain, "DDS domain id of the runs")->check(CLI::Range(0, 115));
+  atc::wire::add_domain_option(app, domain, "DDS domain id of the runs");
   app.add_option("--keep-logs", keep_logs, "Copy every run's results and logs into this directory");
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured, also in a file

@@ -15,7 +15,7 @@
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "idl/wire/node.h"
-#include "supervisor/child_process.h"
+#include "supervisor/process/child_process.h"
 #include "supervisor/lan/launch_client.h"
 
 namespace atc {

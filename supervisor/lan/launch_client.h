@@ -18,7 +18,7 @@
 
 #include "idl/wire/node.h"
 #include "supervisor/lan/host_directory.h"
-#include "supervisor/managed_process.h"
+#include "supervisor/process/managed_process.h"
 
 namespace atc {
 

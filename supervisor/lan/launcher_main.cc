@@ -6,9 +6,10 @@
 #include <atomic>
 #include <cstdlib>
 
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/stop_signal.h"
+#include "idl/wire/dds_options.h"
 #include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/lan/host_launcher.h"
@@ -21,8 +22,8 @@ int main(int argc, char** argv) {
                "Example: atc_launcher --host h1 --capacity 64 --qos lan.xml --log-dir /tmp/atc-h1"};
   app.add_option("--host", o.host, "Name of this host for placement")->required();
   app.add_option("--capacity", o.capacity, "Processes it runs at once")->check(CLI::Range(1, 4096));
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, atc::wire::kMaxDomainId));
-  app.add_option("--qos", qos, std::string("QoS profile of this host (default $") + atc::wire::kQosEnvVar +
+  atc::wire::add_domain_option(app, o.domain);
+  atc::wire::add_qos_option(app, qos, std::string("QoS profile of this host (default $") + atc::wire::kQosEnvVar +
                                    " or deploy/qos/clean.xml)");
   app.add_option("--log-dir", o.log_dir, "Directory of the started processes' output (default: $TMPDIR/atc-launcher-HOST)");
   app.add_option("--orphan-grace", o.orphan_grace_s,

@@ -21,12 +21,14 @@
 #include <sstream>
 #include <thread>
 
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/stop_signal.h"
+#include "doda/catalog/policy_options.h"
+#include "idl/wire/dds_options.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/soak/fault_injector.h"
 #include "supervisor/soak/resource_monitor.h"
@@ -76,8 +78,8 @@ int main(int argc, char** argv) {
       ->check(atc::finite_non_negative());
   app.add_flag("--netns", netns, "Run inside a private network namespace with a private /dev/shm (needed for loss faults)");
   atc::add_seed_option(app, o.seed, "Seed of the first simulation");
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 115));
-  app.add_option("--qos", qos, "QoS profile file");
+  atc::wire::add_domain_option(app, o.domain);
+  atc::wire::add_qos_option(app, qos, "QoS profile file");
   app.add_option("--out", o.out_dir, "Output directory (results, logs/, soak_report.txt, soak_samples.csv)")->required();
   CLI11_PARSE(app, argc, argv);
   if (o.scenario.scenario.empty()) o.scenario.scenario = "B";

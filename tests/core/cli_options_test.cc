@@ -1,7 +1,7 @@
 // The shared option checks: numbers that CLI11's own validators would let
 // through (NaN, infinity, a negative seed) are refused with a message that
 // names the option and the value.
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 
 #include <gtest/gtest.h>
 

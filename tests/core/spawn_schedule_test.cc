@@ -5,7 +5,7 @@
 #include <map>
 
 #include "airspace_sim/scenario/density.h"
-#include "airspace_sim/scenario/spawn_schedule.h"
+#include "airspace_sim/traffic/spawn_schedule.h"
 #include "test_sectors.h"
 
 namespace atc {

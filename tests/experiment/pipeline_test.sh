@@ -5,7 +5,7 @@
 # cell equals the in-process cell of the same seeds.
 set -u
 BUILD=$1
-EXP=$BUILD/airspace_sim/atc_experiment
+EXP=$BUILD/tools/atc_experiment
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/atc-exp-test.XXXXXX")
 PIDS=()
 trap 'for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null; done; sleep 0.3; rm -rf "$TMP"' EXIT

@@ -4,7 +4,7 @@
 set -u
 BUILD=$1
 SUPERVISOR=$BUILD/supervisor/supervisor
-RUNNER=$BUILD/airspace_sim/atc_run
+RUNNER=$BUILD/tools/atc_run
 SIM=$BUILD/airspace_sim/airspace_sim
 AGENT=$BUILD/aircraft_agent/aircraft_agent
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/atc-runtime-test.XXXXXX")

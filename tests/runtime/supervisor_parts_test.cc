@@ -9,7 +9,7 @@
 #include "airspace_sim/episode/episode.h"
 #include "airspace_sim/policy/baseline_policies.h"
 #include "idl/wire/mapping.h"
-#include "supervisor/child_process.h"
+#include "supervisor/process/child_process.h"
 #include "supervisor/lan/host_directory.h"
 #include "supervisor/launch_plan.h"
 #include "supervisor/result_collector.h"

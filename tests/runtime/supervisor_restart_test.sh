@@ -5,11 +5,12 @@
 # finishes with the in-process result.
 source "$(dirname "$0")/lib.sh"
 OUT=$TMP/run
-"$SUPERVISOR" --case B --policy baseline --aircraft 10 --sims 3 --seed 4 --domain 111 --out "$OUT" --quiet >"$TMP/sup1.out" 2>&1 &
+"$SUPERVISOR" --case B --policy baseline --aircraft 10 --sims 20 --seed 4 --domain 111 --out "$OUT" --quiet >"$TMP/sup1.out" 2>&1 &
 SUP=$!
 STARTED_PIDS+=("$SUP")
-for _ in $(seq 1 300); do grep -q 'loss of separation\|started (pid' "$OUT/logs/sim_0000_agents.log" 2>/dev/null && break; sleep 0.1; done
-sleep 2
+# Killed on an event, not after a time: once the second simulation's agents
+# have started (the first simulation's logs are complete by then).
+for _ in $(seq 1 600); do grep -q 'started (pid' "$OUT/logs/sim_0001_agents.log" 2>/dev/null && break; sleep 0.05; done
 grep -q '"state": "running"' "$OUT/run_state.json" && ok "run state: running" || fail "run state: $(cat "$OUT/run_state.json")"
 kill -KILL "$SUP"; wait "$SUP" 2>/dev/null
 for _ in $(seq 1 50); do [ -z "$(leftovers 111)" ] && break; sleep 0.1; done

@@ -1,4 +1,4 @@
-#include "supervisor/child_process.h"
+#include "supervisor/process/child_process.h"
 
 #include <fcntl.h>
 #include <signal.h>

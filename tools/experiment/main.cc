@@ -10,8 +10,8 @@
 #include <iostream>
 #include <thread>
 
-#include "airspace_sim/experiment/cell_runner.h"
-#include "airspace_sim/experiment/report.h"
+#include "tools/experiment/cell_runner.h"
+#include "tools/experiment/report.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/output_dir.h"

@@ -1,4 +1,4 @@
-#include "airspace_sim/experiment/cell_runner.h"
+#include "tools/experiment/cell_runner.h"
 
 #include <filesystem>
 #include <fstream>
@@ -9,13 +9,14 @@
 
 #include "airspace_sim/episode/episode.h"
 #include "airspace_sim/results/run_outputs.h"
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "doda/catalog/policy_options.h"
 #include "doda/nn/model_file.h"
 #include "idl/wire/qos_profile.h"
-#include "supervisor/child_process.h"
+#include "supervisor/process/child_process.h"
 
 namespace atc {
 namespace {

@@ -1,4 +1,4 @@
-#include "airspace_sim/experiment/experiment_spec.h"
+#include "tools/experiment/experiment_spec.h"
 
 #include <cmath>
 #include <filesystem>
@@ -7,7 +7,7 @@
 
 #include "airspace_sim/scenario/density.h"
 #include "airspace_sim/scenario/scenario_file.h"
-#include "airspace_sim/util/yaml_reader.h"
+#include "airspace_sim/scenario/yaml_reader.h"
 
 namespace atc {
 namespace {

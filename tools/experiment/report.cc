@@ -1,4 +1,4 @@
-#include "airspace_sim/experiment/report.h"
+#include "tools/experiment/report.h"
 
 #include <cstdio>
 #include <algorithm>
@@ -158,7 +158,7 @@ void write_report(const ExperimentSpec& spec, const std::vector<CellRecord>& cel
 
 bool render_plots(const std::string& out_dir) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
-  const std::string dir = std::string(ATC_SOURCE_DIR) + "/airspace_sim/experiment/plots";
+  const std::string dir = std::string(ATC_SOURCE_DIR) + "/tools/experiment/plots";
   bool ok = true;
   for (const auto& e : fs::directory_iterator(out_dir + "/plots")) {
     const std::string stem = e.path().stem().string();

@@ -1,4 +1,4 @@
-#include "airspace_sim/scenario/spawn_schedule.h"
+#include "airspace_sim/traffic/spawn_schedule.h"
 
 #include <algorithm>
 #include <cmath>

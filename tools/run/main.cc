@@ -10,7 +10,7 @@
 
 #include "airspace_sim/episode/episode.h"
 #include "airspace_sim/results/run_outputs.h"
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
@@ -18,6 +18,8 @@
 #include "airspace_sim/util/progress_bar.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "doda/catalog/policy_catalog.h"
+#include "doda/catalog/policy_options.h"
+#include "idl/wire/dds_options.h"
 #include "idl/wire/qos_profile.h"
 
 namespace {
@@ -107,7 +109,7 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", opt.jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 256));
   app.add_option("--out", opt.out_dir, "Output directory (created; files in it are replaced atomically)")->required();
   std::string qos;
-  app.add_option("--qos", qos, std::string("QoS profile whose surveillance properties apply (default $") +
+  atc::wire::add_qos_option(app, qos, std::string("QoS profile whose surveillance properties apply (default $") +
                                    atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   app.add_flag("--record-tracks", opt.record_tracks, "Also write tracks.csv (positions every step)");
   app.add_flag("--quiet", opt.quiet, "No progress bar");

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
-/// Command-line options shared by atc_run, airspace_sim, aircraft_agent and
-/// supervisor, so one spelling and one check serve all of them.
+/// Command-line options shared by every program (the sector, seeds, number
+/// checks), so one spelling and one check serve all of them. The policy's
+/// options are in doda/catalog/policy_options.h, the DDS ones in
+/// idl/wire/dds_options.h: a program links only what it uses.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "airspace_sim/scenario/overrides.h"
-#include "doda/catalog/policy_catalog.h"
 
 namespace atc {
 
@@ -23,7 +24,6 @@ struct ScenarioChoice {
 };
 
 void add_scenario_options(CLI::App& app, ScenarioChoice& choice, bool required = true);
-void add_policy_options(CLI::App& app, PolicyOptions& policy, bool required = true);
 
 /// A seed option (`--seed` unless named otherwise): a whole number in
 /// [0, 2^64 - 1]; CLI11 alone would read "-1" as 2^64 - 1.
@@ -44,11 +44,5 @@ CLI::Validator finite_in(double lo, double hi);
 CLI::Validator finite_positive();
 /// Finite and >= 0.
 CLI::Validator finite_non_negative();
-
-/// The policy flags that reproduce `policy` on another command line.
-std::vector<std::string> policy_args(const PolicyOptions& policy);
-
-/// "hold, random, ..." for help texts.
-std::string known_policies();
 
 }  // namespace atc

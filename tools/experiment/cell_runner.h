@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "airspace_sim/episode/simulation_result.h"
-#include "airspace_sim/experiment/experiment_spec.h"
+#include "tools/experiment/experiment_spec.h"
 #include "airspace_sim/sector/sector.h"
 #include "airspace_sim/util/progress_bar.h"
 

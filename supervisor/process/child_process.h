@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "supervisor/managed_process.h"
+#include "supervisor/process/managed_process.h"
 
 namespace atc {
 

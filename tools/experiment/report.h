@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "airspace_sim/experiment/cell_runner.h"
+#include "tools/experiment/cell_runner.h"
 
 namespace atc {
 

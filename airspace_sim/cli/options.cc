@@ -1,4 +1,4 @@
-#include "airspace_sim/runner/cli_options.h"
+#include "airspace_sim/cli/options.h"
 
 #include <charconv>
 #include <cmath>
@@ -9,13 +9,6 @@
 
 namespace atc {
 namespace {
-
-std::string text(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
 
 /// A finite number in [lo, hi] (`lo_open`: in (lo, hi]); `range` names it in messages.
 CLI::Validator finite_check(double lo, double hi, bool lo_open, const std::string& range) {
@@ -87,31 +80,6 @@ void check_seed_span(std::uint64_t seed, long count, const std::string& seed_opt
                                 std::to_string(count) + ": seeds " + seed_option + " + i for i < " + std::to_string(count) +
                                 " would pass 2^64 - 1");
   }
-}
-
-std::string known_policies() {
-  std::string known;
-  for (const std::string& n : policy_names()) known += (known.empty() ? "" : ", ") + n;
-  return known;
-}
-
-void add_policy_options(CLI::App& app, PolicyOptions& p, bool required) {
-  auto* opt = app.add_option("--policy", p.name, "Policy: " + known_policies());
-  if (required) opt->required();
-  app.add_option("--model", p.model_path, "Model file of the learned policies (default: the shipped case-A model)");
-  app.add_option("--doda-n", p.doda.dropout_passes, "DODA: MC-dropout passes n (default 5)");
-  app.add_option("--doda-m", p.doda.disturbed_states, "DODA: disturbed states m (default 5)");
-  app.add_option("--doda-p", p.doda.dropout_p, "DODA: dropout probability p at execution (default 0.2)");
-  app.add_option("--doda-a", p.doda.noise_amplitude, "DODA: state noise amplitude a, U(-a, a) (default 0.1)");
-}
-
-std::vector<std::string> policy_args(const PolicyOptions& p) {
-  std::vector<std::string> a{"--policy", p.name};
-  if (!p.model_path.empty()) a.insert(a.end(), {"--model", p.model_path});
-  a.insert(a.end(), {"--doda-n", std::to_string(p.doda.dropout_passes), "--doda-m",
-                     std::to_string(p.doda.disturbed_states), "--doda-p", text(p.doda.dropout_p), "--doda-a",
-                     text(p.doda.noise_amplitude)});
-  return a;
 }
 
 }  // namespace atc
