@@ -1,5 +1,6 @@
 #include "doda/catalog/policy_options.h"
 
+#include <map>
 #include <sstream>
 
 namespace atc {
@@ -28,6 +29,16 @@ void add_policy_options(CLI::App& app, PolicyOptions& p, bool required) {
   app.add_option("--doda-m", p.doda.disturbed_states, "DODA: disturbed states m (default 5)");
   app.add_option("--doda-p", p.doda.dropout_p, "DODA: dropout probability p at execution (default 0.2)");
   app.add_option("--doda-a", p.doda.noise_amplitude, "DODA: state noise amplitude a, U(-a, a) (default 0.1)");
+  app.add_option("--doda-action", p.doda.action,
+                 "How each pass (and the plain agent) turns its policy into an action: sample (default, the paper's) "
+                 "or argmax")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, doda::ActionRule>{
+          {"sample", doda::ActionRule::kSample}, {"argmax", doda::ActionRule::kArgmax}}));
+  app.add_option("--doda-vote", p.doda.vote,
+                 "How passes are combined: hard (default, the paper's majority vote of their actions) or soft "
+                 "(the mean of their probabilities)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, doda::VoteRule>{{"hard", doda::VoteRule::kHard}, {"soft", doda::VoteRule::kSoft}}));
 }
 
 std::vector<std::string> policy_args(const PolicyOptions& p) {
@@ -35,7 +46,8 @@ std::vector<std::string> policy_args(const PolicyOptions& p) {
   if (!p.model_path.empty()) a.insert(a.end(), {"--model", p.model_path});
   a.insert(a.end(), {"--doda-n", std::to_string(p.doda.dropout_passes), "--doda-m",
                      std::to_string(p.doda.disturbed_states), "--doda-p", text(p.doda.dropout_p), "--doda-a",
-                     text(p.doda.noise_amplitude)});
+                     text(p.doda.noise_amplitude), "--doda-action", doda::rule_name(p.doda.action), "--doda-vote",
+                     doda::rule_name(p.doda.vote)});
   return a;
 }
 

@@ -39,10 +39,28 @@ std::string mode_name(Mode mode) {
   return "?";
 }
 
+std::optional<ActionRule> action_rule_from_name(std::string_view name) {
+  if (name == "sample") return ActionRule::kSample;
+  if (name == "argmax") return ActionRule::kArgmax;
+  return std::nullopt;
+}
+
+std::optional<VoteRule> vote_rule_from_name(std::string_view name) {
+  if (name == "hard") return VoteRule::kHard;
+  if (name == "soft") return VoteRule::kSoft;
+  return std::nullopt;
+}
+
+std::string rule_name(ActionRule rule) { return rule == ActionRule::kArgmax ? "argmax" : "sample"; }
+std::string rule_name(VoteRule rule) { return rule == VoteRule::kSoft ? "soft" : "hard"; }
+
 std::string describe(const DodaConfig& c) {
   std::ostringstream s;
   switch (c.mode) {
-    case Mode::kBaseline: s << "plain D2MAV-A, dropout off, action drawn from the policy"; break;
+    case Mode::kBaseline:
+      s << "plain D2MAV-A, dropout off, "
+        << (c.action == ActionRule::kArgmax ? "most probable action" : "action drawn from the policy");
+      break;
     case Mode::kDropout: s << "DO n=" << c.dropout_passes << " p=" << c.dropout_p; break;
     case Mode::kAugment: s << "DA m=" << c.disturbed_states << " a=" << c.noise_amplitude; break;
     case Mode::kBoth:
@@ -50,6 +68,8 @@ std::string describe(const DodaConfig& c) {
         << " a=" << c.noise_amplitude;
       break;
   }
+  if (c.mode != Mode::kBaseline && c.action == ActionRule::kArgmax) s << " action=argmax";
+  if (c.mode != Mode::kBaseline && c.vote == VoteRule::kSoft) s << " vote=soft";
   return s.str();
 }
 

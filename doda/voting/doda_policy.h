@@ -12,6 +12,12 @@
 ///             in DO and one action is drawn from p_j; majority vote over
 ///             the m draws.
 ///
+/// That is the paper's reading (ActionRule::kSample, VoteRule::kHard). The
+/// other: kArgmax takes the most probable action wherever a draw is said
+/// above (the plain agent too); kSoft replaces every "share of passes
+/// drawing a" and every vote by the mean of the voters' probabilities, on
+/// which the action rule then acts once.
+///
 /// Every random number comes from the counter-based generator keyed by
 /// (seed, aircraft, step) with separate purposes for noise, masks and
 /// draws, so a decision is the same in any process and in any order. The
@@ -20,11 +26,14 @@
 /// once per state (dropout follows it).
 
 #include <memory>
+#include <vector>
 
 #include "airspace_sim/policy/policy.h"
 #include "doda/nn/model_file.h"
 #include "doda/nn/network.h"
+#include "airspace_sim/random/counter_rng.h"
 #include "doda/voting/doda_config.h"
+#include "doda/voting/vote.h"
 
 namespace atc::doda {
 
@@ -41,6 +50,8 @@ class DodaPolicy final : public Policy {
   Decision decide_baseline(const DecisionContext& ctx);
   Decision decide_dropout(const DecisionContext& ctx, int states);
   Decision decide_augment(const DecisionContext& ctx);
+  Action pick(const Shares& p, CounterRng& rng) const;
+  Decision combine(const std::vector<Shares>& p, CounterRng& rng) const;
   /// Fills batch_ with `copies` of the observation, disturbed if `disturb`.
   void load_states(const DecisionContext& ctx, int copies, bool disturb);
 

@@ -27,6 +27,15 @@ Action draw(const Shares& p, double u) {
   return action_at(0);
 }
 
+Action most_probable(const Shares& p) {
+  constexpr std::array<Action, kActionCount> order{Action::kHold, Action::kSlowDown, Action::kSpeedUp};
+  Action best = order[0];
+  for (Action a : order) {
+    if (p[static_cast<std::size_t>(index_of(a))] > p[static_cast<std::size_t>(index_of(best))]) best = a;
+  }
+  return best;
+}
+
 Shares shares_of(const Counts& votes) {
   const int total = votes[0] + votes[1] + votes[2];
   Shares s{};

@@ -22,6 +22,9 @@ Action majority_vote(const Counts& votes, const Shares& mass);
 /// The action of a categorical draw from `p` (sums to 1) with `u` in [0, 1).
 Action draw(const Shares& p, double u);
 
+/// The most probable action of `p`; ties as in majority_vote (hold first).
+Action most_probable(const Shares& p);
+
 /// Counts as shares of their total.
 Shares shares_of(const Counts& votes);
 

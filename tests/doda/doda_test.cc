@@ -153,6 +153,145 @@ TEST(DodaPolicy, SharesAreVoteCountsOfTheConfiguredSizes) {
   }
 }
 
+// The two readings (--doda-action, --doda-vote), each checked against the
+// network's own probabilities computed here, on one fixed state.
+namespace {
+struct Reference {
+  std::vector<Shares> per_state;  // forward pass of each disturbed state, dropout off
+};
+Reference reference_probs(const nn::Model& m, const Observation& obs, int states, double a, std::uint64_t seed,
+                          AircraftId aircraft, std::int64_t step) {
+  CounterRng rng(seed, RngPurpose::kDodaNoise, aircraft, static_cast<std::uint64_t>(step));
+  nn::StateBatch<float> batch;
+  make_disturbed_states(obs, states, a, rng, batch);
+  nn::ForwardCache<float> cache;
+  nn::forward(m.parameters, batch, nullptr, nullptr, cache);
+  Reference r;
+  for (int j = 0; j < states; ++j) r.per_state.push_back({cache.probs(0, j), cache.probs(1, j), cache.probs(2, j)});
+  return r;
+}
+}  // namespace
+
+TEST(DodaReadings, ArgmaxPlainAgentTakesTheMostProbableActionEveryTime) {
+  auto sector = testing::shipped("B");
+  const auto model = random_model();
+  const Observation obs = sample_observation(3);
+  TrackReport own;
+  own.id = 4;
+  DodaConfig cfg;
+  cfg.mode = Mode::kBaseline;
+  cfg.action = ActionRule::kArgmax;
+  DodaPolicy p(model, cfg);
+  const Shares probs = reference_probs(*model, obs, 1, 0.0, 9, 4, 0).per_state[0];
+  for (std::int64_t step = 0; step < 30; ++step) {
+    const Decision d = p.decide({*sector, 9, 4, step, own, {}, obs});
+    EXPECT_EQ(d.action, most_probable(probs)) << "step " << step;
+    EXPECT_EQ(d.shares, probs);
+  }
+  // The paper's reading on the same state draws: not always that action.
+  cfg.action = ActionRule::kSample;
+  DodaPolicy sampled(model, cfg);
+  bool other = false;
+  for (std::int64_t step = 0; step < 60 && !other; ++step) {
+    other = sampled.decide({*sector, 9, 4, step, own, {}, obs}).action != most_probable(probs);
+  }
+  EXPECT_TRUE(other) << "probabilities " << probs[0] << " " << probs[1] << " " << probs[2];
+}
+
+TEST(DodaReadings, SoftVoteOfDaIsTheMeanOfTheDisturbedStatesProbabilities) {
+  auto sector = testing::shipped("B");
+  const auto model = random_model();
+  const Observation obs = sample_observation(3);
+  TrackReport own;
+  own.id = 4;
+  for (ActionRule rule : {ActionRule::kSample, ActionRule::kArgmax}) {
+    DodaConfig cfg;
+    cfg.mode = Mode::kAugment;
+    cfg.vote = VoteRule::kSoft;
+    cfg.action = rule;
+    DodaPolicy p(model, cfg);
+    for (std::int64_t step = 0; step < 10; ++step) {
+      const Reference r = reference_probs(*model, obs, cfg.disturbed_states, cfg.noise_amplitude, 9, 4, step);
+      Shares mean{};
+      for (const Shares& s : r.per_state)
+        for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += s[i] / static_cast<float>(r.per_state.size());
+      const Decision d = p.decide({*sector, 9, 4, step, own, {}, obs});
+      for (std::size_t i = 0; i < mean.size(); ++i) EXPECT_NEAR(d.shares[i], mean[i], 1e-6) << rule_name(rule);
+      if (rule == ActionRule::kArgmax) {
+        EXPECT_EQ(d.action, most_probable(d.shares));
+      }
+    }
+  }
+}
+
+TEST(DodaReadings, HardArgmaxDaIsTheMajorityOfEachStatesMostProbableAction) {
+  auto sector = testing::shipped("B");
+  const auto model = random_model();
+  const Observation obs = sample_observation(3);
+  TrackReport own;
+  own.id = 4;
+  DodaConfig cfg;
+  cfg.mode = Mode::kAugment;
+  cfg.action = ActionRule::kArgmax;
+  cfg.noise_amplitude = 0.5;  // large, so that the states disagree now and then
+  DodaPolicy p(model, cfg);
+  for (std::int64_t step = 0; step < 20; ++step) {
+    const Reference r = reference_probs(*model, obs, cfg.disturbed_states, cfg.noise_amplitude, 9, 4, step);
+    Counts votes{};
+    Shares mass{};
+    for (const Shares& s : r.per_state) {
+      ++votes[static_cast<std::size_t>(index_of(most_probable(s)))];
+      for (std::size_t i = 0; i < mass.size(); ++i) mass[i] += s[i];
+    }
+    const Decision d = p.decide({*sector, 9, 4, step, own, {}, obs});
+    EXPECT_EQ(d.action, majority_vote(votes, mass)) << "step " << step;
+    EXPECT_EQ(d.shares, shares_of(votes));
+  }
+}
+
+TEST(DodaReadings, EveryCombinationGivesAValidRepeatableDecision) {
+  auto sector = testing::shipped("B");
+  const auto model = random_model();
+  const Observation obs = sample_observation(3);
+  TrackReport own;
+  own.id = 4;
+  for (Mode mode : {Mode::kBaseline, Mode::kDropout, Mode::kAugment, Mode::kBoth}) {
+    for (ActionRule action : {ActionRule::kSample, ActionRule::kArgmax}) {
+      for (VoteRule vote : {VoteRule::kHard, VoteRule::kSoft}) {
+        DodaConfig cfg;
+        cfg.mode = mode;
+        cfg.action = action;
+        cfg.vote = vote;
+        DodaPolicy a(model, cfg), b(model, cfg);
+        const std::string what = mode_name(mode) + " " + rule_name(action) + " " + rule_name(vote);
+        bool fractional = false;
+        for (std::int64_t step = 0; step < 10; ++step) {
+          const Decision d = a.decide({*sector, 9, 4, step, own, {}, obs});
+          const Decision e = b.decide({*sector, 9, 4, step, own, {}, obs});
+          EXPECT_EQ(d.action, e.action) << what;
+          EXPECT_EQ(d.shares, e.shares) << what;
+          EXPECT_NEAR(d.shares[0] + d.shares[1] + d.shares[2], 1.0f, 1e-5) << what;
+          if (action == ActionRule::kArgmax && (vote == VoteRule::kSoft || mode == Mode::kDropout || mode == Mode::kBaseline)) {
+            EXPECT_EQ(d.action, most_probable(d.shares)) << what;
+          }
+          const int n = mode == Mode::kDropout ? cfg.dropout_passes : cfg.disturbed_states;
+          for (float s : d.shares) fractional = fractional || std::abs(s * n - std::round(s * n)) > 1e-4;
+        }
+        // A soft vote gives mean probabilities, a hard one shares of votes (multiples of 1/n or 1/m).
+        if (mode != Mode::kBaseline) {
+          EXPECT_EQ(fractional, vote == VoteRule::kSoft) << what;
+        }
+      }
+    }
+  }
+  DodaConfig c;
+  c.mode = Mode::kBoth;
+  EXPECT_EQ(describe(c), "DA+DO n=5 m=5 p=0.2 a=0.1");  // the paper's reading reads as before
+  c.action = ActionRule::kArgmax;
+  c.vote = VoteRule::kSoft;
+  EXPECT_EQ(describe(c), "DA+DO n=5 m=5 p=0.2 a=0.1 action=argmax vote=soft");
+}
+
 TEST(DodaConfig, BadParametersAreNamed) {
   DodaConfig c;
   c.dropout_passes = 0;

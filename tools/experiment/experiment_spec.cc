@@ -105,11 +105,24 @@ ExperimentSpec load_experiment(const std::string& path) {
     // cell's equal them (supervisor --record-tracks writes its tracks.csv).
     r.error(root["trajectories"], "trajectories", "plots are drawn from in-process cells: use runtime: in-process");
   }
-  if (const YAML::Node d = root["doda"]; d && r.expect_map(d, "doda", {"n", "m", "p", "a"})) {
+  if (const YAML::Node d = root["doda"]; d && r.expect_map(d, "doda", {"n", "m", "p", "a", "action", "vote"})) {
     r.read(d, "doda", "n", s.policy_options.doda.dropout_passes);
     r.read(d, "doda", "m", s.policy_options.doda.disturbed_states);
     r.read(d, "doda", "p", s.policy_options.doda.dropout_p);
     r.read(d, "doda", "a", s.policy_options.doda.noise_amplitude);
+    std::string action = doda::rule_name(s.policy_options.doda.action), vote = doda::rule_name(s.policy_options.doda.vote);
+    r.read(d, "doda", "action", action);
+    r.read(d, "doda", "vote", vote);
+    if (const auto a = doda::action_rule_from_name(action)) {
+      s.policy_options.doda.action = *a;
+    } else {
+      r.error(d["action"], "doda", "action must be sample or argmax, got '" + action + "'");
+    }
+    if (const auto v = doda::vote_rule_from_name(vote)) {
+      s.policy_options.doda.vote = *v;
+    } else {
+      r.error(d["vote"], "doda", "vote must be hard or soft, got '" + vote + "'");
+    }
   }
   if (s.simulations < 1 || s.simulations > 100000) r.error(root["simulations"], "simulations", "must be in [1, 100000]");
   if (s.domain < 0 || s.domain > 115) r.error(root["domain"], "domain", "must be in [0, 115]");
