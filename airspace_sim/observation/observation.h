@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The agent's state: the ownship's 5 and each counted intruder's 7
-/// normalised features (D2MAV-A, see docs in observation/README.md).
+/// normalised features (D2MAV-A; described in airspace_sim/README.md, "State").
 ///
 /// Ownship (5): distance to exit / max_d; (TAS - tas_min) / (tas_max - tas_min);
 ///   route index / (routes - 1); acceleration sign / 2 + 0.5; LoS radius / max_d.

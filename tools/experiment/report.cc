@@ -1,16 +1,20 @@
 #include "tools/experiment/report.h"
 
-#include <cstdio>
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "airspace_sim/stats/paired_tests.h"
 #include "airspace_sim/stats/summary_stats.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/format.h"
 #include "doda/catalog/policy_catalog.h"
+#include "idl/wire/qos_profile.h"
 
 namespace atc {
 namespace {
@@ -68,6 +72,73 @@ std::string markdown_table(const Group& g, const std::function<std::string(const
     t += "\n";
   }
   return t;
+}
+
+// --- Chart titles in words, from what the cells flew ------------------------
+
+/// "Case B", "Case B-D" (consecutive one-letter cases), "Case A, C".
+std::string case_words(const std::vector<std::string>& labels) {
+  bool run = labels.size() > 2;
+  for (std::size_t i = 0; run && i < labels.size(); ++i) {
+    run = labels[i].size() == 1 && (i == 0 || labels[i][0] == labels[i - 1][0] + 1);
+  }
+  if (run) return "Case " + labels.front() + "-" + labels.back();
+  std::string s;
+  for (const std::string& l : labels) s += (s.empty() ? "" : ", ") + l;
+  return "Case " + s;
+}
+
+/// "perfect surveillance", or the profile's name and what it does to the reports.
+std::string surveillance_words(const std::string& profile) {
+  const std::string name = fs::path(profile).stem().string();
+  try {
+    const SurveillanceModel m = wire::surveillance_from_profile(profile_path(profile));
+    if (m.is_perfect()) return "perfect surveillance";
+    std::string parts;
+    const auto add = [&parts](const std::string& p) { parts += (parts.empty() ? "" : ", ") + p; };
+    if (m.position_sigma_m > 0) add(fmt("position error %g m", m.position_sigma_m));
+    if (m.speed_sigma_mps > 0) add(fmt("speed error %g m/s", m.speed_sigma_mps));
+    if (m.loss_probability > 0) add(fmt("%g%% of reports lost", 100.0 * m.loss_probability));
+    if (m.delay_updates > 0) add(fmt("reports %d update%s late", m.delay_updates, m.delay_updates == 1 ? "" : "s"));
+    return name + " surveillance (" + parts + ")";
+  } catch (const std::exception&) {
+    return "surveillance profile " + name;
+  }
+}
+
+std::string policy_words(const std::string& p) {
+  if (p == "baseline") return "the plain agent (baseline)";
+  if (p == "da" || p == "do" || p == "da+do" || p == "mvp") {
+    std::string u = p;
+    for (char& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    return u;
+  }
+  return p;
+}
+
+/// The finished cells of an output directory by name, with their first seed,
+/// read back from their cell.json (what the charts were drawn from).
+std::map<std::string, std::pair<Cell, std::uint64_t>> cells_on_disk(const std::string& out_dir) {
+  std::map<std::string, std::pair<Cell, std::uint64_t>> out;
+  if (!fs::is_directory(out_dir + "/cells")) return out;
+  for (const auto& e : fs::directory_iterator(out_dir + "/cells")) {
+    const fs::path p = e.path() / "cell.json";
+    if (!fs::is_regular_file(p)) continue;
+    const nlohmann::json j = nlohmann::json::parse(read_file(p.string()), nullptr, false);
+    if (j.is_discarded() || !j.contains("fingerprint")) continue;
+    const nlohmann::json f = nlohmann::json::parse(j.value("fingerprint", ""), nullptr, false);
+    if (f.is_discarded() || !f.contains("cell") || f["cell"].size() != 4) continue;
+    const Cell c{f["cell"][0].get<std::string>(), f["cell"][1].get<std::string>(), f["cell"][2].get<std::string>(),
+                 f["cell"][3].get<std::string>()};
+    out[c.name()] = {c, f.value("seed", std::uint64_t{1})};
+  }
+  return out;
+}
+
+/// Characters that would end the quoting of `gnuplot -e "...='...'"`.
+std::string quotable(std::string s) {
+  std::erase_if(s, [](char ch) { return ch == '\'' || ch == '"' || ch == '`' || ch == '$' || ch == '\\'; });
+  return s;
 }
 
 }  // namespace
@@ -159,17 +230,46 @@ void write_report(const ExperimentSpec& spec, const std::vector<CellRecord>& cel
 bool render_plots(const std::string& out_dir) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
   const std::string dir = std::string(ATC_SOURCE_DIR) + "/tools/experiment/plots";
+  const auto cells = cells_on_disk(out_dir);
   bool ok = true;
   for (const auto& e : fs::directory_iterator(out_dir + "/plots")) {
     const std::string stem = e.path().stem().string();
     if (e.path().extension() != ".dat") continue;
     const bool bars = stem.rfind("scores_", 0) == 0;
-    std::string vars = "data='" + e.path().string() + "'; out='" + (e.path().parent_path() / (stem + ".png")).string() +
-                       "'; label='" + stem + "'";
-    if (bars) {  // policies = (columns of the header - 1) / 2
-      const std::string header = read_file(e.path().string()).substr(0, read_file(e.path().string()).find('\n'));
-      vars += "; n=" + std::to_string(std::count(header.begin(), header.end(), ' ') / 2);
+    std::string title = stem, vars;
+    if (bars) {
+      // Header: case, then a mean and a CI column per policy; one row per case.
+      std::istringstream text(read_file(e.path().string()));
+      std::string line, word, policies;
+      std::getline(text, line);
+      std::istringstream header(line);
+      header >> word;
+      for (int i = 0; header >> word; ++i) {
+        if (i % 2 == 0) policies += (policies.empty() ? "" : " ") + word;
+      }
+      std::vector<std::string> cases;
+      while (std::getline(text, line)) {
+        if (std::istringstream(line) >> word) cases.push_back(word);
+      }
+      for (const auto& [name, cell] : cells) {  // the group's density and profile, as the cells flew them
+        const Cell& c = cell.first;
+        if ("scores_" + c.density + "_" + fs::path(c.profile).stem().string() == stem) {
+          title = case_words(cases) + ", " + c.density + " density, " + surveillance_words(c.profile);
+          break;
+        }
+      }
+      vars = "; policies='" + quotable(policies) + "'";
+    } else if (const auto it = cells.find(stem.rfind("trajectory_", 0) == 0 ? stem.substr(11) : std::string());
+               it != cells.end()) {
+      const Cell& c = it->second.first;
+      title = case_words({case_label(c)}) + ", " + c.density + " density, " + surveillance_words(c.profile);
+      vars = "; detail='" +
+             quotable(fmt("simulation 0 (seed %llu), flown by ", static_cast<unsigned long long>(it->second.second)) +
+                      policy_words(c.policy)) +
+             "'";
     }
+    vars = "data='" + e.path().string() + "'; out='" + (e.path().parent_path() / (stem + ".png")).string() +
+           "'; label='" + quotable(title) + "'" + vars;
     const std::string cmd = "gnuplot -e \"" + vars + "\" '" + dir + "/" + (bars ? "bars.gp" : "trajectory.gp") + "' 2>&1";
     ok = std::system(cmd.c_str()) == 0 && ok;
   }

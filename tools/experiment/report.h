@@ -19,6 +19,9 @@ void write_report(const ExperimentSpec& spec, const std::vector<CellRecord>& cel
 
 /// Renders the bar charts (plots/scores_*.png) and trajectory pictures
 /// (plots/trajectory_*.png) with gnuplot; returns false if gnuplot is missing.
+/// Titles say in words what the chart shows ("Case B-D, default density,
+/// perfect surveillance"), read from the cells' cell.json and QoS profiles;
+/// bars.gp gives every policy the same colour in every chart.
 bool render_plots(const std::string& out_dir);
 
 }  // namespace atc
