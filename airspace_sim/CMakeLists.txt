@@ -30,6 +30,7 @@ add_library(atc_airspace STATIC
   traffic/spawn_schedule.cc
   traffic/performance.cc
   util/atomic_file.cc
+  util/format.cc
   util/mapped_file.cc
   util/output_dir.cc
   util/log.cc
@@ -42,7 +43,7 @@ target_link_libraries(atc_airspace
   PRIVATE atc_warnings yaml-cpp nlohmann_json::nlohmann_json)
 
 # Command-line options shared by every executable (sector, seeds, checks).
-add_library(atc_cli STATIC cli/options.cc)
+add_library(atc_cli STATIC cli/options.cc cli/config_file.cc)
 target_link_libraries(atc_cli PUBLIC atc_airspace CLI11::CLI11 PRIVATE atc_warnings)
 
 add_executable(atc_core_bench bench/core_bench.cc)

@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <cstdio>
+#include <optional>
 
+#include "airspace_sim/cli/config_file.h"
 #include "airspace_sim/cli/options.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/stop_signal.h"
@@ -19,8 +21,8 @@ int main(int argc, char** argv) {
   CLI::App app{"supervisor: distributed simulations, one airspace_sim and one aircraft_agent process per aircraft.\n"
                "Example: supervisor --case B --policy da+do --sims 20 --out runs/b_dado\n"
                "         supervisor --config deploy/runs/main.toml"};
-  app.set_config("--config", "", "Read options from a TOML file (keys = option names without --)");
-  app.allow_config_extras(CLI::config_extras_mode::error);  // a misspelt key is an error, not ignored
+  atc::add_config_option(app, "Read options from a TOML file (keys = option names without --); "
+                              "an error in it exits 2 naming FILE:LINE");
   atc::add_scenario_options(app, o.scenario);
   atc::add_policy_options(app, o.policy);
   app.add_option("--sims", o.simulations, "Number of simulations")->check(CLI::Range(1, 1000000));
@@ -37,6 +39,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10000));
   app.add_option("--advisory-timeout", o.advisory_timeout_s, "Lockstep: seconds airspace_sim waits for an advisory")
       ->check(atc::finite_positive());
+  app.add_option("--max-forced-holds", o.max_forced_holds,
+                 "Fail the run (exit 3; its results are written, but are not the policy's) when more than this "
+                 "share of aircraft-steps were forced holds, for want of an advisory in time (default 0.5); a run "
+                 "in which no agent ever answered fails at any value")
+      ->check(atc::finite_in(0.0, 1.0));
   app.add_option("--out", o.out_dir, "Output directory (results, logs/)")->required();
   app.add_option("--sim-binary", o.sim_binary, "airspace_sim executable (default: next to this build)");
   app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: next to this build)");
@@ -55,14 +62,7 @@ int main(int argc, char** argv) {
       ->check(atc::finite_in(1.5, 3600.0));
   app.add_option("--wait-hosts", o.wait_hosts_s, "LAN: seconds to wait for the launchers at start")
       ->check(atc::finite_in(0.0, 3600.0));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ConfigError& e) {  // CLI11's text names the line, not the file
-    std::fprintf(stderr, "supervisor: --config %s: %s\n", app.get_config_ptr()->as<std::string>().c_str(), e.what());
-    return e.get_exit_code();
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const std::optional<int> code = atc::parse_command_line(app, argc, argv, "supervisor")) return *code;
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: stop every child, write nothing, exit 130
   try {

@@ -1,9 +1,11 @@
 #include "supervisor/run_state.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <stdexcept>
 
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/log.h"
 
 namespace atc {
 namespace {
@@ -70,11 +73,37 @@ RunStateFile::RunStateFile(std::string out_dir) : out_dir_(std::move(out_dir)), 
   write_file_atomically(state.string(), j.dump(2) + "\n");
 }
 
-void RunStateFile::finish(int exit_code) {
+void RunStateFile::finish(int exit_code, const std::string& reason) {
   const char* state = exit_code == 0 ? "finished" : exit_code == 130 ? "interrupted" : "failed";
   nlohmann::ordered_json j{{"state", state}, {"pid", ::getpid()},   {"host", this_host()},
                            {"started", started_}, {"ended", now_utc()}, {"exit_code", exit_code}};
-  write_file_atomically((fs::path(out_dir_) / "run_state.json").string(), j.dump(2) + "\n");
+  if (exit_code != 0 && !reason.empty()) j["reason"] = reason;
+  const std::string text = j.dump(2) + "\n";
+  const std::string path = (fs::path(out_dir_) / "run_state.json").string();
+  try {
+    write_file_atomically(path, text);
+    return;
+  } catch (const std::exception& e) {
+    log_line("supervisor", std::string("run state: ") + e.what() + "; writing it in place");
+  }
+  // A full disk has no block for the temporary file, but the old state's
+  // block is still ours: overwrite it, then cut the file to the new length.
+  // Not atomic, which is why it is only the fallback.
+  int error = 0;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) {
+    error = errno;
+  } else {
+    if (::pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()) ||
+        ::ftruncate(fd, static_cast<off_t>(text.size())) != 0 || ::fsync(fd) != 0) {
+      error = errno != 0 ? errno : EIO;
+    }
+    if (::close(fd) != 0 && error == 0) error = errno;
+  }
+  if (error != 0) {
+    log_line("supervisor", "run state: cannot record that the run " + std::string(state) + " in " + path + " (" +
+                               std::strerror(error) + "); the next run here will call it interrupted");
+  }
 }
 
 }  // namespace atc

@@ -2,7 +2,8 @@
 /// @file
 /// The state file of a supervisor's output directory, `run_state.json`:
 /// "running" (with the supervisor's pid and host) while a run goes, then
-/// "finished", "failed" or "interrupted". A supervisor that starts in a
+/// "finished", "failed" (with the reason) or "interrupted", whatever ended
+/// the run (see run_supervisor). A supervisor that starts in a
 /// directory whose file says "running" for a process that no longer exists
 /// (a supervisor killed or a host restarted) marks that run interrupted in
 /// `interrupted_runs.log`, moves its logs to `logs.interrupted.N/` and
@@ -20,8 +21,11 @@ class RunStateFile final {
   /// the directory.
   explicit RunStateFile(std::string out_dir);
   /// Marks the run ended with the supervisor's exit code (0 finished, 130
-  /// interrupted, else failed).
-  void finish(int exit_code);
+  /// interrupted, else failed) and, for a failure, why. Never throws: a disk
+  /// with no room for a new file gets the state written in place; if even
+  /// that fails, the error is logged (the next run then reports this one
+  /// interrupted, which is the truth as far as the directory can tell).
+  void finish(int exit_code, const std::string& reason = "");
   /// What recovery did ("" if there was nothing to recover).
   const std::string& recovered() const { return recovered_; }
 

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "airspace_sim/random/counter_rng.h"
 #include "airspace_sim/traffic/spawn_schedule.h"
@@ -103,7 +102,7 @@ std::optional<SimulationResult> SimulationDriver::run(int index, ProgressBar& ba
       if (!s.sim_exit) s.sim_exit = Clock::now();
       if (!s.sim->status()->ok() || Clock::now() - *s.sim_exit > std::chrono::seconds(2)) break;
     }
-    dds_.waiter->wait(std::chrono::milliseconds(20));
+    dds_.loop->wait(next_deadline(s));
   }
   wait_for_last_sweeps(s);
   stop_processes(s);
@@ -115,6 +114,20 @@ std::vector<std::string> SimulationDriver::common_args(std::uint64_t seed, std::
   a.insert(a.end(), {"--seed", std::to_string(seed), "--run-id", std::to_string(run_id), "--domain",
                      std::to_string(o_.domain), "--qos", o_.qos});
   return a;
+}
+
+EventLoop::Clock::time_point SimulationDriver::next_deadline(const Simulation& s) const {
+  Clock::time_point next = Clock::now() + std::chrono::seconds(1);
+  const auto earlier = [&](Clock::time_point t) { next = std::min(next, t); };
+  if (s.sim_exit) earlier(*s.sim_exit + std::chrono::milliseconds(2001));
+  if (o_.record_tracks && !o_.realtime && !s.collector.has_sweeps()) earlier(s.start + std::chrono::milliseconds(30001));
+  if (launchers_) {
+    if (const auto t = launchers_->hosts().next_expiry()) earlier(*t);
+  }
+  if (hooks_) {
+    if (const auto t = hooks_->next_tick()) earlier(*t);
+  }
+  return next;
 }
 
 /// Starts argv here (`host` "local") or through a host launcher: `host`,
@@ -150,9 +163,7 @@ bool SimulationDriver::start_simulator(Simulation& s) {
   }
   // Agents are told the simulator's pid: a remote one must report it first.
   ManagedProcess& sim = *s.sim;
-  for (const auto until = Clock::now() + std::chrono::seconds(15); sim.pid() == 0 && !sim.poll() && Clock::now() < until;) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  dds_.loop->wait_until([&] { return sim.pid() != 0 || sim.poll(); }, Clock::now() + std::chrono::seconds(15));
   if (sim.pid() == 0) {
     log(fmt("simulation %d: airspace_sim on %s did not start: %s", s.index, sim.host().c_str(),
             sim.status() ? sim.status()->describe().c_str() : "no answer from its launcher"));
@@ -315,11 +326,10 @@ void SimulationDriver::report(Simulation& s, ProgressBar& bar) {
 // simulator keeps resending it until acknowledged, so wait for it.
 void SimulationDriver::wait_for_last_sweeps(Simulation& s) {
   if (!o_.record_tracks || !s.collector.finished()) return;
-  for (const auto until = Clock::now() + std::chrono::seconds(5);
-       !s.collector.missing_sweeps().empty() && Clock::now() < until && !stop_.load();) {
-    dds_.waiter->wait(std::chrono::milliseconds(20));
+  dds_.loop->wait_until([&] {
     take_sweeps(s);
-  }
+    return s.collector.missing_sweeps().empty();
+  }, Clock::now() + std::chrono::seconds(5));
 }
 
 // The result is in hand: the simulator may stop lingering. The agents end by
@@ -328,9 +338,7 @@ void SimulationDriver::stop_processes(Simulation& s) {
   if (s.collector.finished()) s.sim->signal(SIGTERM);
   const auto grace = Clock::now() + std::chrono::seconds(5);
   for (auto& [id, slot] : s.agents) {
-    while (slot.process->running() && !slot.process->poll() && Clock::now() < grace) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    dds_.loop->wait_until([&] { return !slot.process->running() || slot.process->poll(); }, grace);  // SIGCHLD wakes
     slot.process->stop();
   }
   s.sim->stop();

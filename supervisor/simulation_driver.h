@@ -26,6 +26,7 @@
 #include "idl/wire/node.h"
 #include "supervisor/lan/launch_client.h"
 #include "supervisor/launch_plan.h"
+#include "supervisor/process/event_loop.h"
 #include "supervisor/process/managed_process.h"
 #include "supervisor/result_collector.h"
 #include "supervisor/supervisor.h"
@@ -41,7 +42,7 @@ struct SupervisorEndpoints {
   wire::Reader<msg::SpeedAdvisory> advisories;  // watched for liveliness only
   wire::Reader<msg::RadarSweep> sweeps;         // with --record-tracks only
   wire::Writer<msg::AgentRoster> roster;
-  wire::Waiter* waiter = nullptr;               // attached to the readers above
+  EventLoop* loop = nullptr;                    // the readers above wake it
 };
 
 /// The executables a simulation starts.
@@ -96,6 +97,10 @@ class SimulationDriver final {
   bool replace_dead_agents(Simulation& s);
   void watch_liveliness(Simulation& s);
   void report(Simulation& s, ProgressBar& bar);
+  /// The next time the loop must turn without an event: the simulator's
+  /// exit grace, the hold for sweeps, a host's expiry, the hooks' tick,
+  /// and a watchdog turn at least every second.
+  EventLoop::Clock::time_point next_deadline(const Simulation& s) const;
 
   // The end.
   void wait_for_last_sweeps(Simulation& s);

@@ -9,12 +9,16 @@
 #include "airspace_sim/results/run_outputs.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/traffic/spawn_schedule.h"
 #include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/progress_bar.h"
 #include "idl/wire/node.h"
+#include "idl/wire/qos_profile.h"
+#include "idl/wire/reader_events.h"
 #include "supervisor/process/child_process.h"
+#include "supervisor/process/event_loop.h"
 #include "supervisor/lan/launch_client.h"
 #include "supervisor/run_state.h"
 #include "supervisor/simulation_driver.h"
@@ -27,7 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 class Supervisor {
  public:
-  Supervisor(const SupervisorOptions& o, const std::atomic<bool>& stop, RunHooks* hooks)
+  Supervisor(const SupervisorOptions& o, std::atomic<bool>& stop, RunHooks* hooks)
       : o_(o),
         stop_(stop),
         hooks_(hooks),
@@ -40,10 +44,14 @@ class Supervisor {
       if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
     }
     check_seed_span(o.seed, o.simulations);
+    wire::load_qos_profile(o.qos);  // Fast DDS's own reading of it, which the surveillance check above does not do
     prepare_output_dir(o.out_dir, "--out");
   }
 
   int run() {
+    // Declared before the node: they outlive its readers (reader_events.h).
+    EventLoop loop(stop_);
+    wire::ReaderEvents events([&loop] { loop.notify(); });
     wire::Node node({.domain_id = o_.domain,
                      .qos_profile = o_.qos,
                      .name = "supervisor",
@@ -66,34 +74,34 @@ class Supervisor {
     // state each step (the profile's reader: reliable, keep-all, and
     // transient-local, so the sweeps written before the match arrive too).
     if (o_.record_tracks) dds.sweeps = node.reader<msg::RadarSweep>();
+    std::unique_ptr<LaunchClient> launchers;  // with --hosts or --sim-host; uses the loop and the node
     if (o_.hosts > 0 || !o_.sim_host.empty()) {
-      launchers_ = std::make_unique<LaunchClient>(node, std::chrono::milliseconds(static_cast<long>(o_.host_timeout_s * 1000)));
+      launchers = std::make_unique<LaunchClient>(
+          node, std::chrono::milliseconds(static_cast<long>(o_.host_timeout_s * 1000)), loop, events);
       const int wanted = std::max(o_.hosts, 1);
-      if (!launchers_->wait_for_hosts(wanted, std::chrono::milliseconds(static_cast<long>(o_.wait_hosts_s * 1000)), stop_)) {
+      if (!launchers->wait_for_hosts(wanted, std::chrono::milliseconds(static_cast<long>(o_.wait_hosts_s * 1000)))) {
         if (stop_.load()) return 130;
         std::string heard;
-        for (const std::string& h : launchers_->hosts().alive()) heard += " " + h;
-        log(fmt("configuration: %d host launchers wanted, %zu answered within %g s:%s", wanted,
-                launchers_->hosts().alive().size(), o_.wait_hosts_s, heard.empty() ? " none" : heard.c_str()));
-        return 2;
+        for (const std::string& h : launchers->hosts().alive()) heard += " " + h;
+        return fail(2, fmt("configuration: %d host launchers wanted, %zu answered within %g s:%s", wanted,
+                           launchers->hosts().alive().size(), o_.wait_hosts_s, heard.empty() ? " none" : heard.c_str()));
       }
-      if (!o_.sim_host.empty() && launchers_->hosts().find(o_.sim_host) == nullptr) {
-        log("configuration: --sim-host " + o_.sim_host + ": no launcher of that name answered");
-        return 2;
+      if (!o_.sim_host.empty() && launchers->hosts().find(o_.sim_host) == nullptr) {
+        return fail(2, "configuration: --sim-host " + o_.sim_host + ": no launcher of that name answered");
       }
       std::string names;
-      for (const std::string& h : launchers_->hosts().alive()) {
-        names += fmt(" %s(capacity %u)", h.c_str(), launchers_->hosts().find(h)->capacity);
+      for (const std::string& h : launchers->hosts().alive()) {
+        names += fmt(" %s(capacity %u)", h.c_str(), launchers->hosts().find(h)->capacity);
       }
       log("host launchers:" + names);
     }
-    wire::Waiter waiter;
-    waiter.attach(dds.lifecycle);
-    waiter.attach(dds.separation);
-    waiter.attach(dds.clock);
-    if (o_.record_tracks) waiter.attach(dds.sweeps);
-    dds.waiter = &waiter;
-    SimulationDriver driver(o_, sector_, exe_, dds, launchers_.get(), stop_, hooks_);
+    events.watch_data(dds.lifecycle.raw());
+    events.watch_data(dds.separation.raw());
+    events.watch_data(dds.clock.raw());
+    if (o_.record_tracks) events.watch_data(dds.sweeps.raw());
+    events.watch_liveliness(dds.advisories.raw());
+    dds.loop = &loop;
+    SimulationDriver driver(o_, sector_, exe_, dds, launchers.get(), stop_, hooks_);
 
     log(fmt("%d simulation%s of %s, policy %s, %s, domain %d, QoS %s; logs in %s/logs", o_.simulations,
             o_.simulations == 1 ? "" : "s",
@@ -125,8 +133,15 @@ class Supervisor {
       }
       if (!r) {
         bar.finish();
-        log(fmt("simulation %d failed; nothing written (see %s/logs)", i, o_.out_dir.c_str()));
-        return 1;
+        return fail(1, fmt("simulation %d failed; nothing written (see %s/logs)", i, o_.out_dir.c_str()));
+      }
+      // A result short of aircraft would pass for a whole one (a run of 0 aircraft scores 0 of 0).
+      const std::size_t scheduled = make_spawn_schedule(sector_->scenario(), o_.seed + static_cast<std::uint64_t>(i)).size();
+      if (static_cast<std::size_t>(r->aircraft) != scheduled) {
+        bar.finish();
+        return fail(1, fmt("simulation %d failed: its result has %d of its %zu aircraft (the others' lifecycle events "
+                           "had not reached the supervisor when the simulator ended); nothing written (see %s/logs)",
+                           i, r->aircraft, scheduled, o_.out_dir.c_str()));
       }
       results.push_back(std::move(*r));
       bar.advance(1);
@@ -140,26 +155,61 @@ class Supervisor {
     std::printf("agent processes started: %ld (replacements: %ld)\n", counters_.agents_started,
                 counters_.replacements);
     std::printf("results: %s/ (%s); logs: %s/logs/\n", o_.out_dir.c_str(), files.c_str(), o_.out_dir.c_str());
+    std::fflush(stdout);  // before the verdict below, on stderr
+    if (const std::string why = forced_holds_verdict(results); !why.empty()) return fail(3, why);
     return 0;
   }
 
+  /// Why the run failed ("" if it did not), for run_state.json.
+  const std::string& failure() const { return failure_; }
+
  private:
   void log(const std::string& m) const { log_line("supervisor", m); }
+  int fail(int code, const std::string& why) {
+    log(why);
+    failure_ = why;
+    return code;
+  }
+
+  /// A run whose aircraft mostly held speed for want of an advisory measured
+  /// the runtime, not the policy: "" if the results are the policy's, else why not.
+  std::string forced_holds_verdict(const std::vector<SimulationResult>& results) const {
+    std::int64_t held = 0;
+    std::int64_t steps = 0;
+    for (const SimulationResult& r : results) {
+      held += r.holds_forced;
+      for (const AircraftOutcome& a : r.outcomes) steps += decision_steps(a, sector_->decision_interval_s());
+    }
+    if (steps == 0) return {};
+    const double share = static_cast<double>(held) / static_cast<double>(steps);
+    const std::string what = fmt("%.1f%% of aircraft-steps (%lld of %lld) were forced holds (no advisory in time)",
+                                 100.0 * share, static_cast<long long>(held), static_cast<long long>(steps));
+    const std::string not_policy = fmt("; the results in %s are those of aircraft holding speed, not of policy %s",
+                                       o_.out_dir.c_str(), o_.policy.name.c_str());
+    if (held >= steps) {
+      return "run failed: no agent ever answered: " + what + " (see " + o_.out_dir + "/logs)" + not_policy;
+    }
+    if (share > o_.max_forced_holds) {
+      return fmt("run failed: %s, more than --max-forced-holds %g (see %s/logs)", what.c_str(), o_.max_forced_holds,
+                 o_.out_dir.c_str()) + not_policy;
+    }
+    return {};
+  }
 
   const SupervisorOptions& o_;
-  const std::atomic<bool>& stop_;
+  std::atomic<bool>& stop_;
   RunHooks* hooks_;
   SupervisorCounters counters_;
+  std::string failure_;
   std::shared_ptr<const Sector> sector_;
   PolicyBundle policy_;
   SurveillanceModel surveillance_;
   Executables exe_;
-  std::unique_ptr<LaunchClient> launchers_;  // with --hosts or --sim-host
 };
 
 }  // namespace
 
-int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& stop, RunHooks* hooks) {
+int run_supervisor(const SupervisorOptions& options, std::atomic<bool>& stop, RunHooks* hooks) {
   std::unique_ptr<Supervisor> s;
   std::unique_ptr<RunStateFile> state;
   try {
@@ -173,8 +223,23 @@ int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& st
     return 2;
   }
   if (!state->recovered().empty()) log_line("supervisor", "earlier " + state->recovered());
-  const int code = s->run();
-  state->finish(code);
+  // Whatever ends the run (a full disk, a profile Fast DDS refuses, any
+  // error) ends its state too: a "running" left behind would make the next
+  // run in this directory report an interrupted run and move its logs.
+  int code = 1;
+  std::string why;
+  try {
+    code = s->run();
+    why = s->failure();
+  } catch (const std::exception& e) {
+    why = std::string("error: ") + e.what();
+    log_line("supervisor", why);
+  } catch (...) {
+    why = "error: an unknown exception";
+    log_line("supervisor", why);
+  }
+  if (code == 130) why = "interrupted by a signal";
+  state->finish(code, why);
   return code;
 }
 

@@ -12,6 +12,8 @@
 
 #include <atomic>
 #include <cstdint>
+#include <chrono>
+#include <optional>
 #include <map>
 #include <string>
 
@@ -34,6 +36,7 @@ struct SupervisorOptions {
   double launch_lead_s = 1.5;      // wall seconds an agent starts before its aircraft
   int max_waiting_agents = 6;      // agents started and still waiting for their aircraft, at most
   double advisory_timeout_s = 60.0;
+  double max_forced_holds = 0.5;   // share of aircraft-steps held for want of an advisory above which the run fails
   std::string out_dir;
   std::string sim_binary;          // default: next to the supervisor's own build
   std::string agent_binary;
@@ -62,17 +65,25 @@ struct SupervisorCounters {
 class RunHooks {
  public:
   virtual ~RunHooks() = default;
-  /// Every turn of the supervision loop (about every 20 ms): the agent
-  /// processes of the running simulation, by aircraft.
+  /// Every turn of the supervision loop (after each event, and at the
+  /// time next_tick() asks for): the agent processes of the running
+  /// simulation, by aircraft.
   virtual void on_tick(int /*sim_index*/, const std::map<AircraftId, ManagedProcess*>& /*agents*/) {}
+  /// When the hook next needs a turn even if nothing happens (none: only on events).
+  virtual std::optional<std::chrono::steady_clock::time_point> next_tick() const { return std::nullopt; }
   /// After each simulation (result null if it failed).
   virtual void on_simulation_end(int /*sim_index*/, const SimulationResult* /*result*/,
                                  const SupervisorCounters& /*so_far*/) {}
 };
 
 /// Checks everything, then runs. Returns the exit code: 0 done, 1 a
-/// simulation failed, 2 bad configuration (nothing was started), 130
-/// interrupted by `stop` (everything started was stopped, nothing written).
-int run_supervisor(const SupervisorOptions& options, const std::atomic<bool>& stop, RunHooks* hooks = nullptr);
+/// simulation failed or an error ended the run (nothing written; the
+/// previous results in the directory are untouched), 2 bad configuration
+/// (nothing was started), 3 results written but not the policy's (no agent
+/// ever answered, or forced holds over max_forced_holds), 130 interrupted
+/// by `stop` (everything started was stopped, nothing written). The run
+/// state (run_state.json) always ends with the outcome, for any of them.
+/// Its event loop takes over SIGINT and SIGTERM and sets `stop` on them.
+int run_supervisor(const SupervisorOptions& options, std::atomic<bool>& stop, RunHooks* hooks = nullptr);
 
 }  // namespace atc

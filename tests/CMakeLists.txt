@@ -5,23 +5,31 @@ include(GoogleTest)
 add_executable(atc_unit_tests
   core/baseline_policies_test.cc
   core/cli_options_test.cc
+  core/config_file_test.cc
   core/determinism_test.cc
   core/isa_test.cc
   core/kinematics_test.cc
   core/observation_test.cc
   core/paired_tests_test.cc
+  core/reward_test.cc
+  core/run_outputs_test.cc
   core/scenario_errors_test.cc
   core/spawn_schedule_test.cc
   core/stop_signal_test.cc
   core/surveillance_test.cc
   core/world_test.cc
+  doda/adam_test.cc
   doda/doda_test.cc
+  doda/gae_test.cc
   doda/gradient_test.cc
   doda/small_matmul_test.cc
   doda/training_test.cc
   idl/round_trip_test.cc
+  idl/sample_checks_test.cc
 )
 target_link_libraries(atc_unit_tests PRIVATE atc_airspace atc_doda atc_cli atc_policy_cli atc_msg GTest::gtest_main atc_warnings)
+# The received-sample checks (idl/wire/sample_checks.h) live in atc_wire.
+target_link_libraries(atc_unit_tests PRIVATE atc_wire)
 
 # Unit tests of the runtime's parts (DDS types; real participants only in
 # the participant-id and sweep-size tests, each on its own domain).
@@ -33,6 +41,8 @@ add_executable(atc_runtime_unit_tests
 )
 target_include_directories(atc_runtime_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(atc_runtime_unit_tests PRIVATE atc_supervisor atc_agent atc_sim_parts GTest::gtest_main atc_warnings)
+# Its DDS tests run in a network namespace of their own (isolate_net.sh).
+set_target_properties(atc_runtime_unit_tests PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/isolate_exec.sh)
 gtest_discover_tests(atc_runtime_unit_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(atc_unit_tests DISCOVERY_TIMEOUT 60)
 
@@ -40,6 +50,8 @@ gtest_discover_tests(atc_unit_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.runner_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_bad_input_test.sh
          $<TARGET_FILE:atc_run>)
 add_test(NAME cli.runner_repeatable COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_repeatable_test.sh
+         $<TARGET_FILE:atc_run>)
+add_test(NAME cli.runner_full_disk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_full_disk_test.sh
          $<TARGET_FILE:atc_run>)
 # Tests run two at a time: each DDS test needs a domain of its own.
 add_test(NAME tests.domains_unique COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/domains_unique_test.sh)
@@ -53,7 +65,7 @@ target_link_libraries(atc_observer PRIVATE atc_wire CLI11::CLI11 atc_warnings)
 
 # Multi-process tests: real processes over real DDS, one domain id each.
 foreach(_t lockstep_equals_inprocess noise_profile kill_agent sigterm bad_config foreign_input realtime_deadline
-    supervisor_restart)
+    supervisor_restart failed_run)
   add_test(NAME runtime.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/${_t}_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(runtime.${_t} PROPERTIES TIMEOUT 300 LABELS runtime)
 endforeach()
@@ -81,3 +93,7 @@ set_tests_properties(experiment.pipeline PROPERTIES TIMEOUT 600)
 # through others; and the check itself finds a cycle planted in a copy.
 add_test(NAME layout.no_include_cycle COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/include_cycles.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layout.cycle_detected COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout/cycle_detected_test.sh)
+
+# Two test runs on one host at once: the same DDS tests twice, same domains.
+add_test(NAME tests.parallel_suites COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel_suites_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(tests.parallel_suites PROPERTIES TIMEOUT 300 LABELS runtime SKIP_RETURN_CODE 77)

@@ -68,10 +68,16 @@ class SimProcess {
   int run() {
     log("run " + std::to_string(o_.run_id) + ": " + sector_->scenario().name + ", seed " + std::to_string(o_.seed) +
         ", " + (o_.realtime ? "real time x" + std::to_string(o_.time_scale) : std::string("lockstep")));
+    wait_for_event_readers();
     for (const AircraftState& a : world_.active()) publish_lifecycle(a, msg::LifecycleEvent::SPAWNED, 0, 0.0);
     while (!world_.finished() && !stop_.load()) step();
     const bool finished = world_.finished();
     const msg::RunPhase end = finished ? msg::RunPhase::RUN_FINISHED : msg::RunPhase::RUN_ABORTED;
+    // The final clock ends the supervisor's view of the simulation: every
+    // event must be in its reader first (see wait_for_event_readers).
+    if (!acknowledged({lifecycle_.raw(), separation_.raw()}, std::chrono::seconds(10)) && !stop_.load()) {
+      log("events not acknowledged by every reader within 10 s; ending anyway");
+    }
     msg::RadarSweep last = wire::to_sweep(world_.step(), {}, *sector_, o_.run_id);  // no reports: nobody to answer
     last.phase(end);
     sweeps_.write(last);
@@ -227,6 +233,44 @@ class SimProcess {
     msg::AircraftState key;
     key.aircraft_id(id);
     states_.dispose(key);
+  }
+
+  /// Waits (10 s at most) until the lifecycle and clock writers have matched
+  /// a reader, the supervisor's (it started this process), so that the
+  /// acknowledgments awaited at the end include it. A run whose agents all
+  /// die is over in milliseconds, before discovery ends: the supervisor then
+  /// got the events only as history, the final clock (keep last 1) ahead of
+  /// the lifecycle events, and ended the simulation with aircraft missing
+  /// (6 runs in 10 gave a result of 0 aircraft).
+  void wait_for_event_readers() {
+    const auto until = Clock::now() + std::chrono::seconds(10);
+    while (!stop_.load()) {
+      bool matched = true;
+      for (auto* w : {lifecycle_.raw(), clock_.raw()}) {
+        eprosima::fastdds::dds::PublicationMatchedStatus status;
+        w->get_publication_matched_status(status);
+        matched = matched && status.current_count > 0;
+      }
+      if (matched) return;
+      if (Clock::now() > until) {
+        log("no reader of the lifecycle and clock events after 10 s (no supervisor?); running anyway");
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+
+  /// Whether every matched reader of `writers` acknowledged all their
+  /// samples within `timeout` (false also on a stop signal).
+  bool acknowledged(std::initializer_list<wire::dds::DataWriter*> writers, std::chrono::seconds timeout) const {
+    const auto until = Clock::now() + timeout;
+    const eprosima::fastrtps::Duration_t slice(0.05);
+    while (Clock::now() < until && !stop_.load()) {
+      bool all = true;
+      for (auto* w : writers) all = w->wait_for_acknowledgments(slice) == ReturnCode_t::RETCODE_OK && all;
+      if (all) return true;
+    }
+    return false;
   }
 
   /// Keeps the writers alive until every reader acknowledged the last

@@ -1,8 +1,17 @@
 #include "airspace_sim/episode/simulation_result.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace atc {
+
+std::int64_t decision_steps(const AircraftOutcome& o, double decision_interval_s) {
+  // Times are whole integration steps, so a small tolerance absorbs rounding.
+  const auto first_step_at_or_after = [&](double t_s) {
+    return static_cast<std::int64_t>(std::ceil(t_s / decision_interval_s - 1e-6));
+  };
+  return std::max<std::int64_t>(0, first_step_at_or_after(o.end_t_s) - first_step_at_or_after(o.spawn_t_s));
+}
 
 SimulationResult summarize(std::vector<AircraftOutcome> outcomes, std::vector<SeparationEvent> violations,
                            int index, std::uint64_t seed, std::int64_t steps, double end_t_s) {

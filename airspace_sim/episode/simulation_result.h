@@ -57,6 +57,12 @@ struct SimulationResult {
   std::vector<TrackPoint> tracks;         // empty unless recorded
 };
 
+/// The decision steps an aircraft was in the air for, each of which gave it
+/// an advisory or a forced hold: the steps k with spawn_t_s <= k * interval
+/// < end_t_s (an aircraft spawned during a step is first asked at the next
+/// one; one that ended during a step is not asked again).
+std::int64_t decision_steps(const AircraftOutcome& o, double decision_interval_s);
+
 /// The result of aircraft outcomes (any order) and the violations in the
 /// order they happened; aggregates are summed in id order, so any source of
 /// the same outcomes (a World, DDS lifecycle events) gives identical bits.

@@ -1,9 +1,16 @@
 #include "airspace_sim/results/run_outputs.h"
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <system_error>
+#include <utility>
 
 #include "airspace_sim/geo/units.h"
 #include "airspace_sim/util/atomic_file.h"
@@ -45,6 +52,95 @@ std::vector<double> column(std::span<const SimulationResult> rs, auto field) {
 nlohmann::json to_json(const MeanCi& m) {
   return {{"mean", m.mean}, {"ci95_half_width", m.half_width}, {"sd", m.sd}, {"n", m.n},
           {"min", m.min}, {"max", m.max}};
+}
+
+namespace fs = std::filesystem;
+
+using NamedText = std::pair<std::string, std::string>;  // file name, content
+
+constexpr std::string_view kStagingPrefix = ".results.staging.";
+
+/// Removes staging directories left by writers that no longer run (killed
+/// during a commit, see below). Best effort.
+void remove_stale_staging(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!name.starts_with(kStagingPrefix)) continue;
+    const long pid = std::strtol(name.c_str() + kStagingPrefix.size(), nullptr, 10);
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      fs::remove_all(it->path(), ignored);
+    }
+  }
+}
+
+/// Writes a result set into `dir` so that a failure leaves the previous set
+/// as it was. The last `marks` files (the summaries) mark a set as whole.
+///  1. Staging: every file goes into dir/.results.staging.PID/, flushed to
+///     disk. Any error (a full disk, EFBIG, EIO) removes that directory and
+///     throws: nothing outside it has changed.
+///  2. Commit, which writes no data and needs no space: the old marks and the
+///     `obsolete` files are removed, then each staged file is renamed over its
+///     name, the marks last. Each rename is atomic (a file is wholly old or
+///     wholly new); the set is not: a crash in this phase (power, SIGKILL)
+///     leaves files of both runs but no summary, so the set shows it is
+///     incomplete and never looks whole. The staged rest stays in the
+///     staging directory until the next write into `dir` removes it.
+/// Returns the names written ("simulations.csv, ..."); throws
+/// std::runtime_error naming the file.
+std::string commit_result_set(const std::string& dir, const std::vector<NamedText>& files, std::size_t marks,
+                              const std::vector<std::string>& obsolete) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create the result directory (" + ec.message() + ")");
+  remove_stale_staging(dir);
+  const fs::path staging = fs::path(dir) / (std::string(kStagingPrefix) + std::to_string(::getpid()));
+  const auto discard_staging = [&] {
+    std::error_code ignored;
+    fs::remove_all(staging, ignored);
+  };
+  discard_staging();  // this process's own, from an earlier call that failed to clean it
+  fs::create_directory(staging, ec);
+  if (ec) {
+    throw std::runtime_error(staging.string() + ": cannot create the staging directory (" + ec.message() +
+                             "); the results in " + dir + " are unchanged");
+  }
+  for (const auto& [name, text] : files) {
+    try {
+      write_file_synced((staging / name).string(), text);
+    } catch (const std::system_error& e) {
+      discard_staging();
+      throw std::runtime_error(dir + "/" + name + ": cannot write it (" + e.code().message() +
+                               "); nothing in " + dir + " was replaced");
+    }
+  }
+  sync_directory(staging.string());
+
+  const auto remove_old = [&](const std::string& name) {
+    std::error_code error;
+    fs::remove(fs::path(dir) / name, error);  // absent is fine
+    if (error) {
+      discard_staging();
+      throw std::runtime_error(dir + "/" + name + ": cannot remove the earlier run's file (" + error.message() +
+                               "); the result set in " + dir + " may be incomplete");
+    }
+  };
+  for (std::size_t i = files.size() - marks; i < files.size(); ++i) remove_old(files[i].first);
+  for (const std::string& name : obsolete) remove_old(name);
+  std::string written;
+  for (const auto& [name, text] : files) {
+    if (::rename((staging / name).c_str(), (fs::path(dir) / name).c_str()) != 0) {
+      const std::error_code error(errno, std::generic_category());
+      discard_staging();
+      throw std::runtime_error(dir + "/" + name + ": cannot move it into place (" + error.message() +
+                               "); the result set in " + dir + " is incomplete (no summary.json)");
+    }
+    written += (written.empty() ? "" : ", ") + name;
+  }
+  sync_directory(dir);
+  discard_staging();
+  return written;
 }
 
 }  // namespace
@@ -115,13 +211,8 @@ std::string format_violation_log(const Sector& sector, const RunDescription& run
 
 std::string write_run_outputs(const std::string& dir, const Sector& sector, const RunDescription& run,
                               std::span<const SimulationResult> results) {
-  std::filesystem::create_directories(dir);
   const std::string h = header(sector, run);
-  std::string written;  // "summary.json, ...": the names, in the order written
-  const auto write = [&](const std::string& name, const std::string& text) {
-    write_file_atomically(dir + "/" + name, text);
-    written += (written.empty() ? "" : ", ") + name;
-  };
+  std::vector<std::pair<std::string, std::string>> files;  // name, content: in the order committed
 
   std::string sims = h + "sim,seed,aircraft,score,lost_separation,los_events,speed_changes,holds_forced,"
                          "mean_flight_time_s,end_t_s,steps,reports_lost\n";
@@ -139,9 +230,9 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
     }
     have_tracks = have_tracks || !r.tracks.empty();
   }
-  write("simulations.csv", sims);
-  write("aircraft.csv", aircraft);
-  write("separation_violations.log", format_violation_log(sector, run, results));
+  files.emplace_back("simulations.csv", std::move(sims));
+  files.emplace_back("aircraft.csv", std::move(aircraft));
+  files.emplace_back("separation_violations.log", format_violation_log(sector, run, results));
   if (have_tracks) {
     std::string tracks = h + "sim,step,aircraft,route,x_nm,y_nm,lat_deg,lon_deg,tas_kts\n";
     for (const SimulationResult& r : results) {
@@ -152,9 +243,7 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
                       units::mps_to_kts(p.tas_mps));
       }
     }
-    write("tracks.csv", tracks);
-  } else {
-    std::filesystem::remove(dir + "/tracks.csv");  // an earlier run's, which these results would seem to belong to
+    files.emplace_back("tracks.csv", std::move(tracks));
   }
 
   const RunSummary s = summarize_run(results);
@@ -185,9 +274,10 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
                  {"los_events", s.total_los_events},
                  {"speed_changes", s.total_speed_changes},
                  {"samples_rejected", s.total_samples_rejected}};
-  write("summary.json", j.dump(2) + "\n");
-  write("summary.txt", format_summary(sector, run, s));
-  return written;
+  files.emplace_back("summary.txt", format_summary(sector, run, s));
+  files.emplace_back("summary.json", j.dump(2) + "\n");  // last: its presence marks a whole set
+  // An earlier run's tracks.csv, which these results would seem to belong to.
+  return commit_result_set(dir, files, 2, have_tracks ? std::vector<std::string>{} : std::vector<std::string>{"tracks.csv"});
 }
 
 }  // namespace atc

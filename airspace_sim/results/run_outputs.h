@@ -2,10 +2,12 @@
 /// @file
 /// What a run writes: per-simulation results, per-aircraft outcomes, the
 /// separation-violation log (BlueSky style: "# " header lines, comma
-/// separated, sim time first), a JSON summary and the printed table. Every
-/// file is written atomically, so an output directory never holds a
-/// half-written file; nothing in them depends on wall time, so the same run
-/// gives byte-identical files.
+/// separated, sim time first), a JSON summary and the printed table. The
+/// files are written as one set (staged, then moved into place, see
+/// run_outputs.cc): a failure such as a full disk leaves the previous set
+/// untouched, and an output directory never holds a half-written file;
+/// nothing in them depends on wall time, so the same run gives
+/// byte-identical files.
 
 #include <cstdint>
 #include <span>
@@ -49,10 +51,11 @@ RunSummary summarize_run(std::span<const SimulationResult> results);
 std::string format_summary(const Sector& sector, const RunDescription& run, const RunSummary& summary);
 
 /// Writes simulations.csv, aircraft.csv, separation_violations.log,
-/// summary.json, summary.txt (and tracks.csv when tracks were recorded) into
-/// `dir`, creating it, and returns the names of the files written ("summary.json,
-/// ..."), for the line that tells the user. Throws std::runtime_error naming
-/// the file on failure.
+/// tracks.csv (when tracks were recorded; else an earlier one is removed),
+/// summary.txt and summary.json into `dir`, creating it, as one set: either
+/// all of them replace the previous set, or (on error) none does. Returns the
+/// names written ("simulations.csv, ..."), for the line that tells the user.
+/// Throws std::runtime_error naming the file on failure.
 std::string write_run_outputs(const std::string& dir, const Sector& sector, const RunDescription& run,
                               std::span<const SimulationResult> results);
 

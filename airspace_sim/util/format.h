@@ -2,20 +2,14 @@
 /// @file
 /// printf-style formatting into a std::string of any length (this
 /// toolchain's libstdc++ 12 has no std::format). For log lines, file names
-/// and fixed-precision numbers in result files.
+/// and fixed-precision numbers in result files. The format attribute makes
+/// the compiler check every call's arguments against its format string
+/// (-Wformat, an error with ATC_WERROR).
 
-#include <cstdio>
 #include <string>
 
 namespace atc {
 
-template <typename... Args>
-std::string fmt(const char* format, Args... args) {
-  const int n = std::snprintf(nullptr, 0, format, args...);
-  if (n <= 0) return {};
-  std::string out(static_cast<std::size_t>(n), '\0');
-  std::snprintf(out.data(), out.size() + 1, format, args...);
-  return out;
-}
+std::string fmt(const char* format, ...) __attribute__((format(printf, 1, 2)));
 
 }  // namespace atc

@@ -1,5 +1,7 @@
 #include "doda/train/ppo.h"
 
+#include "airspace_sim/util/parallel_for.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -120,11 +122,8 @@ UpdateStats ppo_update(const PpoConfig& cfg, std::span<Transition> transitions, 
                                       wk.grad_logits, wk.grad_values);
         nn::backward(params, wk.batch, wk.cache, wk.grad_logits, wk.grad_values, wk.grads);
       };
-      {
-        std::vector<std::jthread> pool;
-        for (int w = 1; w < threads; ++w) pool.emplace_back(run_chunk, w);
-        run_chunk(0);
-      }
+      // Chunk w (its own buffers, workers[w]) is the same rows whatever thread runs it.
+      parallel_for(threads, threads, [&](int /*thread*/, int w) { run_chunk(w); });
       nn::Vector<float> grad = workers[0].grads.flat();
       for (int w = 1; w < threads; ++w) grad += workers[static_cast<std::size_t>(w)].grads.flat();
       const double norm = grad.cast<double>().norm();

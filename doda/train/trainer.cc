@@ -1,19 +1,18 @@
 #include "doda/train/trainer.h"
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <optional>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/format.h"
 #include "airspace_sim/util/output_dir.h"
+#include "airspace_sim/util/parallel_for.h"
 #include "doda/nn/model_file.h"
 #include "doda/train/checkpoint.h"
 
@@ -158,20 +157,12 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
   for (; episode < c.episodes; ) {
     const int count = static_cast<int>(std::min<long>(c.episodes_per_update, c.episodes - episode));
     std::vector<Episode> batch(static_cast<std::size_t>(count));
-    {
-      std::atomic<int> next{0};
-      std::vector<std::jthread> pool;
-      for (int w = 0; w < std::min(c.threads, count); ++w) {
-        pool.emplace_back([&] {
-          for (int i = next++; i < count; i = next++) {
-            const long e = episode + i;
-            batch[static_cast<std::size_t>(i)] =
-                collect_episode(sector, params, c.episode_seed_base + static_cast<std::uint64_t>(e), static_cast<int>(e),
-                                episode_config, c.reward, c.ppo.gamma, c.ppo.lambda);
-          }
-        });
-      }
-    }
+    parallel_for(count, c.threads, [&](int /*worker*/, int i) {
+      const long e = episode + i;
+      batch[static_cast<std::size_t>(i)] =
+          collect_episode(sector, params, c.episode_seed_base + static_cast<std::uint64_t>(e), static_cast<int>(e),
+                          episode_config, c.reward, c.ppo.gamma, c.ppo.lambda);
+    });
     std::vector<Transition> transitions;
     for (Episode& ep : batch) {
       for (Transition& t : ep.transitions) transitions.push_back(std::move(t));

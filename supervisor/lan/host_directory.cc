@@ -31,6 +31,16 @@ std::vector<std::string> HostDirectory::expire(Clock::time_point now) {
   return lost;
 }
 
+std::optional<HostDirectory::Clock::time_point> HostDirectory::next_expiry() const {
+  std::optional<Clock::time_point> next;
+  for (const auto& [name, h] : hosts_) {
+    if (h.lost) continue;
+    const Clock::time_point t = h.last_heard + timeout_ + std::chrono::milliseconds(1);  // expire() needs "more than"
+    if (!next || t < *next) next = t;
+  }
+  return next;
+}
+
 std::optional<std::string> HostDirectory::place() const {
   const HostInfo* best = nullptr;
   for (const auto& [name, h] : hosts_) {  // in name order: ties keep the first

@@ -44,6 +44,8 @@ class HostDirectory {
              std::uint32_t running, Clock::time_point now);
   /// Marks hosts silent for longer than the timeout lost; returns their names.
   std::vector<std::string> expire(Clock::time_point now);
+  /// When the next live host expires if it stays silent (none: no live host).
+  std::optional<Clock::time_point> next_expiry() const;
 
   /// The host for the next process (the rule above), or nullopt if none has room.
   std::optional<std::string> place() const;

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -15,7 +16,9 @@
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "idl/wire/node.h"
+#include "idl/wire/reader_events.h"
 #include "supervisor/process/child_process.h"
+#include "supervisor/process/event_loop.h"
 #include "supervisor/lan/launch_client.h"
 
 namespace atc {
@@ -32,7 +35,7 @@ struct Child {
 
 class Launcher {
  public:
-  Launcher(const LauncherOptions& o, const std::atomic<bool>& stop)
+  Launcher(const LauncherOptions& o, std::atomic<bool>& stop)
       : o_(o),
         stop_(stop),
         sim_binary_(o.sim_binary.empty() ? build_executable("airspace_sim/airspace_sim") : o.sim_binary),
@@ -49,11 +52,16 @@ class Launcher {
   }
 
   int run() {
+    // One loop: requests and the supervisor's liveliness (DDS listener),
+    // child exits (SIGCHLD), SIGINT/SIGTERM, the announcement timer and the
+    // orphan grace period. Declared before the node (reader_events.h).
+    EventLoop loop(stop_);
+    wire::ReaderEvents events([&loop] { loop.notify(); });
     wire::Node node({.domain_id = o_.domain, .qos_profile = o_.qos, .name = "atc_launcher " + o_.host});
     announce_ = node.writer<msg::HostAnnounce>();
     status_ = node.writer<msg::LaunchStatus>();
     requests_ = node.reader<msg::LaunchRequest>();
-    waiter_.attach(requests_);
+    events.watch_data_and_liveliness(requests_.raw());
     log(fmt("host %s, capacity %d, domain %d, QoS %s, logs in %s", o_.host.c_str(), o_.capacity, o_.domain,
             o_.qos.c_str(), o_.log_dir.c_str()));
     auto next_announce = Clock::now();
@@ -85,7 +93,13 @@ class Launcher {
         publish_announce();
         next_announce = Clock::now() + std::chrono::seconds(1);
       }
-      waiter_.wait(std::chrono::milliseconds(50));
+      auto deadline = next_announce;
+      if (unsupervised_since) {
+        deadline = std::min(deadline, *unsupervised_since + std::chrono::duration_cast<Clock::duration>(
+                                                               std::chrono::duration<double>(o_.orphan_grace_s)) +
+                                          std::chrono::milliseconds(1));
+      }
+      loop.wait(deadline);
     }
     log("stopping");
     stop_all();
@@ -202,21 +216,20 @@ class Launcher {
   }
 
   const LauncherOptions& o_;
-  const std::atomic<bool>& stop_;
+  std::atomic<bool>& stop_;
   std::string sim_binary_, agent_binary_;
   std::uint64_t incarnation_ = 0;
   std::uint64_t announce_seq_ = 0;
   wire::Writer<msg::HostAnnounce> announce_;
   wire::Writer<msg::LaunchStatus> status_;
   wire::Reader<msg::LaunchRequest> requests_;
-  wire::Waiter waiter_;
   std::map<std::uint32_t, Child> children_;              // by process key
   std::map<std::uint32_t, msg::LaunchRequest> requests_of_;  // the START of each child
 };
 
 }  // namespace
 
-int run_launcher(const LauncherOptions& options, const std::atomic<bool>& stop) {
+int run_launcher(const LauncherOptions& options, std::atomic<bool>& stop) {
   std::unique_ptr<Launcher> l;
   try {
     l = std::make_unique<Launcher>(options, stop);

@@ -26,6 +26,6 @@ struct LauncherOptions {
 };
 
 /// Runs until `stop`; 0 on a clean stop, 2 on a bad option (nothing started).
-int run_launcher(const LauncherOptions& options, const std::atomic<bool>& stop);
+int run_launcher(const LauncherOptions& options, std::atomic<bool>& stop);
 
 }  // namespace atc

@@ -3,7 +3,6 @@
 #include <signal.h>
 
 #include <stdexcept>
-#include <thread>
 
 namespace atc {
 
@@ -32,10 +31,11 @@ class RemoteProcess final : public ManagedProcess {
       if (!running()) return;
       signal(sig);
       const auto until = LaunchClient::Clock::now() + (sig == SIGTERM ? grace : std::chrono::milliseconds(3000));
-      while (running() && LaunchClient::Clock::now() < until) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      // The launcher's ENDED status wakes the loop.
+      client_.loop_.wait_until([&] {
         client_.pump();
-      }
+        return !running();
+      }, until);
     }
     if (running()) {
       client_.tracked_.at(key_).status = ExitStatus{0, SIGKILL, 0, 0.0, "no answer from host " + host() + " to SIGKILL"};
@@ -49,11 +49,16 @@ class RemoteProcess final : public ManagedProcess {
   LaunchClient::Key key_;
 };
 
-LaunchClient::LaunchClient(wire::Node& node, std::chrono::milliseconds host_timeout)
+LaunchClient::LaunchClient(wire::Node& node, std::chrono::milliseconds host_timeout, EventLoop& loop,
+                           wire::ReaderEvents& events)
     : hosts_(host_timeout),
+      loop_(loop),
       requests_(node.writer<msg::LaunchRequest>()),
       statuses_(node.reader<msg::LaunchStatus>()),
-      announces_(node.reader<msg::HostAnnounce>()) {}
+      announces_(node.reader<msg::HostAnnounce>()) {
+  events.watch_data(statuses_.raw());
+  events.watch_data(announces_.raw());
+}
 
 std::vector<std::string> LaunchClient::pump() {
   const auto now = Clock::now();
@@ -105,14 +110,11 @@ void LaunchClient::end_on_host(const std::string& host, const std::string& why) 
   }
 }
 
-bool LaunchClient::wait_for_hosts(int n, std::chrono::milliseconds timeout, const std::atomic<bool>& stop) {
-  const auto until = Clock::now() + timeout;
-  while (!stop.load() && Clock::now() < until) {
+bool LaunchClient::wait_for_hosts(int n, std::chrono::milliseconds timeout) {
+  return loop_.wait_until([&] {
     pump();
-    if (static_cast<int>(hosts_.alive().size()) >= n) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return false;
+    return static_cast<int>(hosts_.alive().size()) >= n;
+  }, Clock::now() + timeout);
 }
 
 std::unique_ptr<ManagedProcess> LaunchClient::start(const RemoteStart& s) {

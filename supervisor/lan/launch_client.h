@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "idl/wire/node.h"
+#include "idl/wire/reader_events.h"
 #include "supervisor/lan/host_directory.h"
+#include "supervisor/process/event_loop.h"
 #include "supervisor/process/managed_process.h"
 
 namespace atc {
@@ -40,13 +42,14 @@ struct RemoteStart {
 class LaunchClient final {
  public:
   using Clock = std::chrono::steady_clock;
-  LaunchClient(wire::Node& node, std::chrono::milliseconds host_timeout);
+  /// Its readers wake `loop` through `events`; its waits run `loop`.
+  LaunchClient(wire::Node& node, std::chrono::milliseconds host_timeout, EventLoop& loop, wire::ReaderEvents& events);
 
   /// Takes announcements and statuses, expires silent hosts (what ran there
   /// is ended with a note). Returns the hosts lost by this call.
   std::vector<std::string> pump();
   /// Pumps until `n` hosts are alive; false on timeout or stop.
-  bool wait_for_hosts(int n, std::chrono::milliseconds timeout, const std::atomic<bool>& stop);
+  bool wait_for_hosts(int n, std::chrono::milliseconds timeout);
 
   HostDirectory& hosts() { return hosts_; }
   /// Launch statuses from processes other than the host's launcher.
@@ -72,6 +75,7 @@ class LaunchClient final {
   void end_on_host(const std::string& host, const std::string& why);
 
   HostDirectory hosts_;
+  EventLoop& loop_;
   wire::Writer<msg::LaunchRequest> requests_;
   wire::Reader<msg::LaunchStatus> statuses_;
   wire::Reader<msg::HostAnnounce> announces_;

@@ -1,17 +1,19 @@
 #include "supervisor/process/child_process.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
-#include <thread>
 
 namespace atc {
 
@@ -27,6 +29,23 @@ std::string ExitStatus::describe() const {
 }
 
 namespace {
+/// Blocks until child `pid` has ended or `timeout` passed (a pidfd becomes
+/// readable when its process ends); true if it ended. Without pidfd support
+/// (kernel < 5.3) it reports "not ended" at once and the caller escalates.
+bool wait_for_end(pid_t pid, std::chrono::milliseconds timeout) {
+  const int fd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+  if (fd < 0) return false;
+  struct pollfd p {fd, POLLIN, 0};
+  int r = 0;
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  do {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
+    r = ::poll(&p, 1, static_cast<int>(std::max<long>(0, left.count())));
+  } while (r < 0 && errno == EINTR);
+  ::close(fd);
+  return r > 0;
+}
+
 /// How a waited-for child ended, from wait4's status and usage.
 ExitStatus ended(int st, const struct rusage& u) {
   const double cpu_ms = (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
@@ -94,11 +113,7 @@ void ChildProcess::signal(int sig) const {
 void ChildProcess::stop(std::chrono::milliseconds grace) {
   if (poll()) return;
   ::kill(pid_, SIGTERM);
-  const auto until = std::chrono::steady_clock::now() + grace;
-  while (std::chrono::steady_clock::now() < until) {
-    if (poll()) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  if (wait_for_end(pid_, grace) && poll()) return;
   ::kill(pid_, SIGKILL);
   int st = 0;
   struct rusage usage {};

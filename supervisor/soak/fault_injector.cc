@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iterator>
@@ -61,6 +62,16 @@ void FaultInjector::on_tick(int sim, const std::map<AircraftId, ManagedProcess*>
     heal_at_ = now + seconds(loss_s_);
     ++counts_.losses;
   }
+}
+
+std::optional<FaultInjector::Clock::time_point> FaultInjector::next_tick() const {
+  std::lock_guard lock(mutex_);
+  std::optional<Clock::time_point> t;
+  const auto earlier = [&](Clock::time_point x) { t = t ? std::min(*t, x) : x; };
+  if (!kinds_.empty()) earlier(next_);
+  if (stopped_pid_ > 0) earlier(resume_at_);
+  if (loss_on_) earlier(heal_at_);
+  return t;
 }
 
 void FaultInjector::on_simulation_end(int /*sim*/, const SimulationResult* r, const SupervisorCounters& c) {

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -28,12 +29,15 @@ struct FaultCounts {
 
 class FaultInjector final : public RunHooks {
  public:
+  using Clock = std::chrono::steady_clock;
   /// `kinds`: a subset of {"kill", "stop", "loss"}; empty: no fault.
   FaultInjector(std::set<std::string> kinds, double every_s, double stop_s, double loss_pct, double loss_s,
                 std::uint64_t seed);
 
   void on_tick(int sim, const std::map<AircraftId, ManagedProcess*>& agents) override;
   void on_simulation_end(int sim, const SimulationResult* r, const SupervisorCounters& c) override;
+  /// The next fault, resume or heal.
+  std::optional<Clock::time_point> next_tick() const override;
 
   /// Ends any fault still in force (at the end of the run).
   void heal();
@@ -44,7 +48,6 @@ class FaultInjector final : public RunHooks {
   long failed_simulations() const;
 
  private:
-  using Clock = std::chrono::steady_clock;
   static Clock::duration seconds(double s);
   static void set_loss(double pct);
 

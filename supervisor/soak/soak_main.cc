@@ -19,7 +19,9 @@
 #include <cstdio>
 #include <set>
 #include <sstream>
-#include <thread>
+#include <functional>
+#include <map>
+#include <optional>
 
 #include "airspace_sim/cli/options.h"
 #include "airspace_sim/util/atomic_file.h"
@@ -30,6 +32,7 @@
 #include "doda/catalog/policy_options.h"
 #include "idl/wire/dds_options.h"
 #include "idl/wire/qos_profile.h"
+#include "supervisor/process/event_loop.h"
 #include "supervisor/soak/fault_injector.h"
 #include "supervisor/soak/resource_monitor.h"
 #include "supervisor/supervisor.h"
@@ -117,14 +120,39 @@ int main(int argc, char** argv) {
 
   atc::FaultInjector faults(kinds, every_s, stop_s, loss_pct, loss_s, fault_seed);
   std::vector<atc::ResourceSample> samples;
-  std::atomic<bool> done{false};
   const auto start = Clock::now();
   const pid_t self = ::getpid();
   std::string report;
-  std::thread monitor([&] {
-    auto next = start;
-    while (!done.load()) {
-      if (Clock::now() >= next) {
+  // The report rides on the supervisor's event loop (its tick at each
+  // report time), beside the faults: one loop, no thread of its own.
+  class SoakHooks final : public atc::RunHooks {
+   public:
+    SoakHooks(atc::FaultInjector& faults, std::function<void()> report, Clock::duration every)
+        : faults_(faults), report_(std::move(report)), every_(every), next_(Clock::now()) {}
+    void on_tick(int sim, const std::map<atc::AircraftId, atc::ManagedProcess*>& agents) override {
+      faults_.on_tick(sim, agents);
+      if (Clock::now() < next_) return;
+      report_();
+      next_ += every_;
+    }
+    void on_simulation_end(int sim, const atc::SimulationResult* r, const atc::SupervisorCounters& c) override {
+      faults_.on_simulation_end(sim, r, c);
+      on_tick(sim, {});
+    }
+    std::optional<Clock::time_point> next_tick() const override {
+      const auto f = faults_.next_tick();
+      return f ? std::min(*f, next_) : next_;
+    }
+
+   private:
+    atc::FaultInjector& faults_;
+    std::function<void()> report_;
+    Clock::duration every_;
+    Clock::time_point next_;
+  };
+  SoakHooks hooks(
+      faults,
+      [&] {
         const double t = std::chrono::duration<double>(Clock::now() - start).count();
         samples.push_back(atc::sample_process(self, t));
         const atc::ResourceSample& s = samples.back();
@@ -135,16 +163,16 @@ int main(int argc, char** argv) {
                     t, c.simulations, c.aircraft, c.violations, f.kills + f.stops + f.losses, f.kills, f.stops,
                     f.losses, c.replacements, s.rss_kb, s.fds, s.threads, s.shm_entries, s.zombies, s.children);
         std::fflush(stdout);
-        next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(report_s));
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-  });
-  const int code = atc::run_supervisor(o, stop, &faults);
+      },
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(report_s)));
+  const int code = atc::run_supervisor(o, stop, &hooks);
   faults.heal();
-  std::this_thread::sleep_for(std::chrono::seconds(6));  // let departed participants' leases expire
-  done.store(true);
-  monitor.join();  // before the last sample: the monitor thread appends to `samples` too
+  {
+    // Let departed participants' leases expire before the last sample; a
+    // signal ends the wait early.
+    atc::EventLoop loop(stop);
+    loop.wait_until([] { return false; }, Clock::now() + std::chrono::seconds(6));
+  }
   samples.push_back(atc::sample_process(self, std::chrono::duration<double>(Clock::now() - start).count()));
 
   // Slopes over the samples taken while the supervisor ran (the last one is

@@ -4,6 +4,7 @@
 
 #include "airspace_sim/geo/units.h"
 #include "airspace_sim/detection/conflict_probe.h"
+#include "airspace_sim/episode/simulation_result.h"
 #include "airspace_sim/world/world.h"
 #include "test_sectors.h"
 
@@ -53,6 +54,35 @@ TEST(World, AnAircraftExitsWithin5NmOfItsRouteEnd) {
   EXPECT_LE(length - a.along_track_m, units::nm_to_m(5.0));
   EXPECT_GT(length - a.along_track_m, units::nm_to_m(5.0) - v * 1.0);
   EXPECT_NEAR(a.end_t_s, std::ceil((length - units::nm_to_m(5.0)) / v), 1e-9);
+}
+
+// The supervisor's share of forced holds divides by decision_steps: with
+// every aircraft held at every step, each aircraft's forced holds equal its
+// decision steps exactly (aircraft spawn and end inside steps here).
+TEST(World, DecisionStepsCountEveryStepAnAircraftWasAsked) {
+  auto sector = testing::shipped("B", 12);
+  World world(sector, 3);
+  while (!world.finished()) {
+    for (const AircraftState& a : world.active()) world.force_hold(a.id);
+    world.advance();
+  }
+  const SimulationResult r = summarize(world, 0, 3, {});
+  ASSERT_EQ(r.outcomes.size(), 12u);
+  std::int64_t steps = 0;
+  int inside_a_step = 0;
+  for (const AircraftOutcome& o : r.outcomes) {
+    EXPECT_EQ(decision_steps(o, sector->decision_interval_s()), o.holds_forced) << "aircraft " << o.id;
+    steps += decision_steps(o, sector->decision_interval_s());
+    inside_a_step += std::fmod(o.spawn_t_s, sector->decision_interval_s()) != 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(steps, r.holds_forced);
+  EXPECT_GT(inside_a_step, 0);  // the case the rule is about
+  AircraftOutcome o;
+  o.spawn_t_s = 24.0;
+  o.end_t_s = 36.0;
+  EXPECT_EQ(decision_steps(o, 12.0), 1);  // asked at 24 s; ended at 36 s, before the step of 36 s
+  o.end_t_s = 37.0;
+  EXPECT_EQ(decision_steps(o, 12.0), 2);
 }
 
 TEST(World, SpawnsFollowTheScheduleAndTheSimulationEnds) {

@@ -4,6 +4,7 @@
 # finish with numbers identical to an uninterrupted run, and a distributed
 # cell equals the in-process cell of the same seeds.
 set -u
+source "$(dirname "$0")/../isolate_net.sh"  # its distributed cell: a loopback of its own
 BUILD=$1
 EXP=$BUILD/tools/atc_experiment
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/atc-exp-test.XXXXXX")
@@ -56,7 +57,10 @@ grid "$TMP/resumed" in-process "baseline, da+do, hold" 3
 "$EXP" "$TMP/resumed/experiment.yaml" --quiet --no-plots --jobs 1 >"$TMP/kill.out" 2>&1 &
 PID=$!
 PIDS+=("$PID")
-for _ in $(seq 1 200); do [ "$(ls "$TMP"/resumed/cells/*/cell.json 2>/dev/null | wc -l)" -ge 2 ] && break; sleep 0.05; done
+# Stopped on an event (the second cell written), however busy the machine;
+# 120 s without it is a failure of its own.
+for _ in $(seq 1 2400); do [ "$(ls "$TMP"/resumed/cells/*/cell.json 2>/dev/null | wc -l)" -ge 2 ] && break; sleep 0.05; done
+[ "$(ls "$TMP"/resumed/cells/*/cell.json 2>/dev/null | wc -l)" -ge 2 ] || fail "the second cell was not written within 120 s"
 kill -TERM "$PID"; wait "$PID"; code=$?
 before=$(ls "$TMP"/resumed/cells/*/cell.json 2>/dev/null | wc -l)
 [ "$code" -eq 130 ] && [ "$before" -ge 2 ] && [ "$before" -lt 12 ] && ok "killed with $before of 12 cells done (exit 130)" \

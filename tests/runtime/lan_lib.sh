@@ -1,6 +1,7 @@
 # Helpers for the tests on a namespace LAN (deploy/lan): lib.sh's, plus the
 # LAN's launchers and namespaces, stopped by PID and removed on any exit.
 # Root only: a test exits 77 (skipped) otherwise.
+ATC_TEST_OWN_NETNS=1  # it builds its own namespaces (deploy/lan)
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 lan_skip() { echo "skipped: $*"; trap - EXIT; rm -rf "$TMP"; exit 77; }
 [ "$(id -u)" -eq 0 ] || lan_skip "network namespaces need root"

@@ -9,7 +9,9 @@ octet=117
 for loss in 5 20; do
   tag=$(lan_tag "l$loss")
   lan_start "$tag" 3 $octet peers 114 "$TMP/lan_$loss" || { fail "$loss%: LAN not started"; continue; }
-  bash "$LAN_SCRIPT" loss --tag "$tag" --host all --percent "$loss" && ok "$loss% loss on every host"
+  # Without the loss in place the comparison below proves nothing: stop here.
+  bash "$LAN_SCRIPT" loss --tag "$tag" --host all --percent "$loss" && ok "$loss% loss on every host" \
+    || { fail "$loss%: packet loss could not be injected"; finish; }
   start=$(date +%s)
   lan_supervisor --sim-host h2 --case B --policy baseline --aircraft 9 --sims 1 --seed 8 --record-tracks --out "$TMP/run_$loss" --quiet \
     >"$TMP/sup_$loss.out" 2>&1; code=$?

@@ -2,6 +2,7 @@
 # test on its own domain id; everything a test starts is stopped by PID, and
 # its temp dir removed, also on failure.
 set -u
+[ -n "${ATC_TEST_OWN_NETNS:-}" ] || source "$(dirname "${BASH_SOURCE[0]}")/../isolate_net.sh"
 BUILD=$1
 SUPERVISOR=$BUILD/supervisor/supervisor
 RUNNER=$BUILD/tools/atc_run
@@ -22,6 +23,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 # Result files without their "# " header lines (which name the tool).
 body() { grep -v '^#' "$1"; }
 # The project's processes still running on DDS domain $1 (every process of
-# a run gets --domain on its command line).
-leftovers() { pgrep -f -- "--domain $1( |$)" | while read -r p; do
+# a run gets --domain on its command line), in this test's network namespace
+# (another test run's processes on the same domain are not this test's).
+leftovers() { local ns; ns=$(readlink /proc/$$/ns/net); pgrep -f -- "--domain $1( |$)" | while read -r p; do
+  [ "$(readlink /proc/"$p"/ns/net 2>/dev/null)" = "$ns" ] || continue
   { tr '\0' ' ' </proc/"$p"/cmdline; } 2>/dev/null | grep -qE '(airspace_sim|aircraft_agent|supervisor) ' && echo "$p"; done; }

@@ -249,7 +249,9 @@ for _ in $(seq 1 100); do [ -n "$rc_pid" ] && ! [ -e "/proc/$rc_pid/ns/net" ] &&
   wait' >/dev/null 2>&1 &
 RP=$!
 STARTED_PIDS+=("$RP")
-for _ in $(seq 1 600); do [ -s "$TMP/term_local" ] && [ -s "$TMP/term_placed" ] && break; sleep 0.05; done
+# The run's pids file too: read before it is written, the command's PID is
+# empty (seen once under load).
+for _ in $(seq 1 600); do [ -s "$TMP/term_local" ] && [ -s "$TMP/term_placed" ] && [ -s "/tmp/atc-lan-$RTAG/pids" ] && break; sleep 0.05; done
 run_cmd=$(head -1 "/tmp/atc-lan-$RTAG/pids" 2>/dev/null)
 placed=$(cat "$TMP/term_placed" 2>/dev/null); local_child=$(cat "$TMP/term_local" 2>/dev/null)
 for _ in $(seq 1 400); do [ "$(cat /proc/$placed/comm 2>/dev/null)" = sleep ] && break; sleep 0.05; done

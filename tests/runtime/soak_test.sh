@@ -4,6 +4,7 @@
 # in a private network namespace). Every fault is recovered, and the
 # supervisor's memory, files and threads do not grow (slopes, not levels);
 # no zombie, nothing left in /dev/shm.
+ATC_TEST_OWN_NETNS=1  # --netns: the soak makes its own namespace
 source "$(dirname "$0")/lib.sh"
 [ "$(id -u)" -eq 0 ] && unshare -n -m true 2>/dev/null && command -v nft >/dev/null \
   || { echo "skipped: the loss fault needs a network namespace (root) and nftables"; exit 77; }

@@ -13,6 +13,7 @@
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/parallel_for.h"
 #include "doda/catalog/policy_options.h"
 #include "doda/nn/model_file.h"
 #include "idl/wire/qos_profile.h"
@@ -37,8 +38,8 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
-CellRunner::CellRunner(const ExperimentSpec& spec, std::string out_dir, int jobs, const std::atomic<bool>& stop)
-    : spec_(spec), out_dir_(std::move(out_dir)), jobs_(std::max(1, jobs)), stop_(stop) {
+CellRunner::CellRunner(const ExperimentSpec& spec, std::string out_dir, int jobs, EventLoop& loop)
+    : spec_(spec), out_dir_(std::move(out_dir)), jobs_(std::max(1, jobs)), loop_(loop), stop_(loop.stop_flag()) {
   const std::string model =
       spec.policy_options.model_path.empty() ? nn::default_model_path() : spec.policy_options.model_path;
   model_id_ = fs::exists(model) ? nn::model_id(model) : "none";
@@ -56,6 +57,10 @@ std::string CellRunner::fingerprint(const Cell& cell) const {
     j["model"] = model_id_;
     const auto& d = spec_.policy_options.doda;
     j["doda"] = {d.dropout_passes, d.disturbed_states, d.dropout_p, d.noise_amplitude};
+    // Only where not the paper's reading, so that cells made before the
+    // option keep their fingerprint.
+    if (d.action != doda::ActionRule::kSample) j["doda_action"] = doda::rule_name(d.action);
+    if (d.vote != doda::VoteRule::kHard) j["doda_vote"] = doda::rule_name(d.vote);
   }
   j["trajectories"] = spec_.trajectories;
   j["isa"] = ATC_ISA_LEVEL;
@@ -113,25 +118,28 @@ bool CellRunner::run_in_process(const Cell& cell, ProgressBar& bar) {
   config.surveillance = wire::surveillance_from_profile(qos);
   std::vector<SimulationResult> results(static_cast<std::size_t>(spec_.simulations));
   std::vector<std::string> errors(results.size());
-  std::atomic<int> next{0};
+  std::vector<std::unique_ptr<Policy>> instances(static_cast<std::size_t>(std::max(1, jobs_)));  // one per worker
+  // The pool runs beside the loop, which keeps watching for signals.
+  std::atomic<bool> done{false};
   {
-    std::vector<std::jthread> workers;
-    for (int w = 0; w < std::min(jobs_, spec_.simulations); ++w) {
-      workers.emplace_back([&] {
-        const auto instance = policy.factory();
+    std::jthread pool([&] {
+      parallel_for(spec_.simulations, jobs_, [&](int worker, int i) {
+        auto& instance = instances[static_cast<std::size_t>(worker)];
+        if (!instance) instance = policy.factory();
         EpisodeConfig mine = config;
-        for (int i = next++; i < spec_.simulations && !stop_.load(); i = next++) {
-          mine.record_tracks = spec_.trajectories && i == 0;
-          try {
-            results[static_cast<std::size_t>(i)] =
-                run_simulation(sector, spec_.seed + static_cast<std::uint64_t>(i), i, *instance, mine);
-          } catch (const std::exception& e) {
-            errors[static_cast<std::size_t>(i)] = e.what();
-          }
-          bar.advance(1, cell.name());
+        mine.record_tracks = spec_.trajectories && i == 0;
+        try {
+          results[static_cast<std::size_t>(i)] =
+              run_simulation(sector, spec_.seed + static_cast<std::uint64_t>(i), i, *instance, mine);
+        } catch (const std::exception& e) {
+          errors[static_cast<std::size_t>(i)] = e.what();
         }
-      });
-    }
+        bar.advance(1, cell.name());
+      }, &stop_);
+      done.store(true);
+      loop_.notify();
+    });
+    loop_.wait_until([&] { return done.load(); }, EventLoop::Clock::time_point::max());
   }
   for (const std::string& e : errors) {
     if (!e.empty()) throw std::runtime_error(cell.name() + ": " + e);
@@ -190,12 +198,10 @@ bool CellRunner::run_distributed(const Cell& cell, ProgressBar& bar) {
                            "--domain", std::to_string(spec_.domain), "--qos", profile_path(cell.profile), "--out",
                            cell_dir(cell), "--quiet"});
   ChildProcess child(args, cell_dir(cell) + "/supervisor.log");
-  while (!child.poll()) {
-    if (stop_.load()) {
-      child.stop(std::chrono::milliseconds(10000));
-      return false;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // Its exit wakes the loop (SIGCHLD), as does a stop signal.
+  if (!loop_.wait_until([&] { return child.poll(); }, EventLoop::Clock::time_point::max())) {
+    child.stop(std::chrono::milliseconds(10000));
+    return false;
   }
   if (!child.status()->ok()) {
     throw std::runtime_error(cell.name() + ": supervisor " + child.status()->describe() + " (see " + cell_dir(cell) +

@@ -18,6 +18,7 @@
 #include "tools/experiment/experiment_spec.h"
 #include "airspace_sim/sector/sector.h"
 #include "airspace_sim/util/progress_bar.h"
+#include "supervisor/process/event_loop.h"
 
 namespace atc {
 
@@ -32,7 +33,9 @@ struct CellRecord {
 
 class CellRunner final {
  public:
-  CellRunner(const ExperimentSpec& spec, std::string out_dir, int jobs, const std::atomic<bool>& stop);
+  /// Cells wait on `loop` (a distributed cell's supervisor exit, an
+  /// in-process cell's pool finishing, SIGINT/SIGTERM).
+  CellRunner(const ExperimentSpec& spec, std::string out_dir, int jobs, EventLoop& loop);
 
   /// The finished record of `cell`, running it first unless its directory
   /// already holds one with the same fingerprint. nullopt if interrupted.
@@ -54,6 +57,7 @@ class CellRunner final {
   const ExperimentSpec& spec_;
   std::string out_dir_;
   int jobs_;
+  EventLoop& loop_;
   const std::atomic<bool>& stop_;
   std::string model_id_;
 };

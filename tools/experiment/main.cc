@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     const atc::ExperimentSpec spec = atc::load_experiment(file);
     const std::vector<atc::Cell> cells = spec.cells();
     atc::prepare_output_dir(out, "--out");
-    atc::CellRunner runner(spec, out, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency()), stop);
+    atc::EventLoop loop(stop);  // the process's one loop: signals, a cell's end
+    atc::CellRunner runner(spec, out, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency()), loop);
     int already = 0;
     for (const atc::Cell& c : cells) already += runner.finished(c) ? 1 : 0;
     std::cerr << "atc_experiment " << spec.name << ": " << cells.size() << " cells x " << spec.simulations

@@ -15,6 +15,7 @@
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/output_dir.h"
+#include "airspace_sim/util/parallel_for.h"
 #include "airspace_sim/util/progress_bar.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "doda/catalog/policy_catalog.h"
@@ -54,30 +55,23 @@ int run(const Options& opt, std::atomic<bool>& stop) {
   atc::prepare_output_dir(opt.out_dir, "--out");  // before the simulations, not after them
   std::vector<atc::SimulationResult> results(static_cast<std::size_t>(opt.simulations));
   std::vector<std::string> errors(results.size());
-  std::atomic<int> next{0};
   std::atomic<int> done{0};
   atc::ProgressBar bar("simulations", opt.simulations, !opt.quiet);
-  const int jobs = std::max(1, std::min(opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency()),
-                                        opt.simulations));
-  {
-    std::vector<std::jthread> workers;
-    for (int w = 0; w < jobs; ++w) {
-      workers.emplace_back([&] {
-        const std::unique_ptr<atc::Policy> instance = factory();
-        for (int i = next++; i < opt.simulations && !stop.load(); i = next++) {
-          try {
-            results[static_cast<std::size_t>(i)] =
-                atc::run_simulation(sector, opt.seed + static_cast<std::uint64_t>(i), i, *instance, config);
-            ++done;
-          } catch (const std::exception& e) {
-            errors[static_cast<std::size_t>(i)] = e.what();
-            stop.store(true);
-          }
-          bar.advance(1);
-        }
-      });
+  const int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  std::vector<std::unique_ptr<atc::Policy>> instances(static_cast<std::size_t>(std::max(1, jobs)));  // one per worker
+  atc::parallel_for(opt.simulations, jobs, [&](int worker, int i) {
+    auto& instance = instances[static_cast<std::size_t>(worker)];
+    if (!instance) instance = factory();
+    try {
+      results[static_cast<std::size_t>(i)] =
+          atc::run_simulation(sector, opt.seed + static_cast<std::uint64_t>(i), i, *instance, config);
+      ++done;
+    } catch (const std::exception& e) {
+      errors[static_cast<std::size_t>(i)] = e.what();
+      stop.store(true);
     }
-  }
+    bar.advance(1);
+  }, &stop);
   bar.finish();
   for (const std::string& e : errors) {
     if (!e.empty()) {
@@ -90,7 +84,13 @@ int run(const Options& opt, std::atomic<bool>& stop) {
               << " simulations; nothing written\n";
     return 130;
   }
-  const std::string files = atc::write_run_outputs(opt.out_dir, *sector, run, results);
+  std::string files;
+  try {
+    files = atc::write_run_outputs(opt.out_dir, *sector, run, results);
+  } catch (const std::exception& e) {  // a full disk, say: not bad input (2), a failed run
+    std::cerr << "atc_run: " << e.what() << "\n";
+    return 1;
+  }
   std::cout << atc::format_summary(*sector, run, atc::summarize_run(results));
   std::cout << "results: " << opt.out_dir << "/ (" << files << ")\n";
   return 0;
