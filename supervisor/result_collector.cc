@@ -61,7 +61,11 @@ int ResultCollector::active_count() const {
 
 int ResultCollector::ended_count() const { return static_cast<int>(aircraft_.size()) - active_count(); }
 
-bool ResultCollector::finished() const { return final_ && active_count() == 0; }
+// The final clock can overtake lifecycle events still being repaired (other
+// topics, other writers' queues): wait for every scheduled aircraft's end.
+bool ResultCollector::finished() const {
+  return final_ && active_count() == 0 && static_cast<std::size_t>(ended_count()) >= expected_aircraft_;
+}
 
 bool ResultCollector::on_sweep(const msg::RadarSweep& s) {
   if (s.run_id() != run_id_ || s.phase() != msg::RunPhase::RUN_STEP || s.step() < 0) return false;

@@ -24,7 +24,11 @@ namespace atc {
 
 class ResultCollector final {
  public:
-  explicit ResultCollector(std::uint64_t run_id) : run_id_(run_id) {}
+  /// `expected_aircraft`: the schedule's size; the result is finished only
+  /// when every one of them has ended (0: not known, the final clock and no
+  /// aircraft in flight suffice).
+  explicit ResultCollector(std::uint64_t run_id, std::size_t expected_aircraft = 0)
+      : run_id_(run_id), expected_aircraft_(expected_aircraft) {}
 
   /// Each returns false (and ignores the sample) when it is of another run.
   bool on_lifecycle(const msg::AircraftLifecycle& e);
@@ -56,6 +60,7 @@ class ResultCollector final {
 
  private:
   std::uint64_t run_id_;
+  std::size_t expected_aircraft_ = 0;
   std::map<AircraftId, AircraftOutcome> aircraft_;
   std::vector<SeparationEvent> violations_;
   std::int64_t step_ = 0;

@@ -74,14 +74,16 @@ std::optional<SimulationResult> SimulationDriver::run(int index, ProgressBar& ba
   const std::uint64_t run_id = CounterRng::derive_key(static_cast<std::uint64_t>(::getpid()),
                                                       RngPurpose::kSeedDerivation, seed,
                                                       static_cast<std::uint64_t>(index)) >> 12;
+  std::vector<SpawnEvent> schedule = make_spawn_schedule(sector_->scenario(), seed);
+  const std::size_t scheduled = schedule.size();
   Simulation s{.index = index,
                .seed = seed,
                .run_id = run_id,
                .stem = (fs::path(o_.out_dir) / "logs" / fmt("sim_%04d", index)).string(),
                .counts = counts,
-               .plan = LaunchPlan(make_spawn_schedule(sector_->scenario(), seed), sector_->decision_interval_s(),
-                                  o_.launch_lead_s, o_.max_waiting_agents),
-               .collector = ResultCollector(run_id)};
+               .plan = LaunchPlan(std::move(schedule), sector_->decision_interval_s(), o_.launch_lead_s,
+                                  o_.max_waiting_agents),
+               .collector = ResultCollector(run_id, scheduled)};
   if (!start_simulator(s)) return std::nullopt;
 
   s.start = Clock::now();

@@ -12,6 +12,7 @@
 #include "supervisor/process/child_process.h"
 #include "supervisor/lan/host_directory.h"
 #include "supervisor/launch_plan.h"
+#include "airspace_sim/traffic/spawn_schedule.h"
 #include "supervisor/result_collector.h"
 #include "../core/test_sectors.h"
 #include "../idl/sweeps.h"
@@ -94,6 +95,38 @@ TEST(ResultCollector, EventsFromTheWireRebuildTheInProcessResult) {
   }
   ASSERT_EQ(wire_result.violations.size(), direct.violations.size());
   EXPECT_EQ(wire_result.violations[0].loss.position_a_m, direct.violations[0].loss.position_a_m);
+}
+
+// The final clock may overtake the last lifecycle events (another topic):
+// the result is not finished while a scheduled aircraft has no end.
+TEST(ResultCollector, AFinalClockBeforeTheLastEndsDoesNotFinish) {
+  auto sector = testing::shipped("B");
+  World world(sector, 11);
+  const std::size_t scheduled = make_spawn_schedule(sector->scenario(), 11).size();
+  ResultCollector collector(5, scheduled);
+  std::vector<AircraftState> ended;
+  while (!world.finished()) world.advance();
+  for (const AircraftState& a : world.ended()) ended.push_back(a);
+  ASSERT_EQ(ended.size(), scheduled);
+  for (const AircraftState& a : ended) {
+    collector.on_lifecycle(wire::lifecycle_msg(a, msg::LifecycleEvent::SPAWNED, 0, a.spawn_t_s, 5));
+  }
+  for (std::size_t i = 0; i + 1 < ended.size(); ++i) {  // all ends but the last
+    collector.on_lifecycle(wire::lifecycle_msg(ended[i], msg::LifecycleEvent::EXITED, 0, ended[i].end_t_s, 5));
+  }
+  msg::SimClock final_clock;
+  final_clock.run_id(5);
+  final_clock.step(world.step());
+  final_clock.t_s(world.t_s());
+  final_clock.phase(msg::RunPhase::RUN_FINISHED);
+  collector.on_clock(final_clock);
+  EXPECT_FALSE(collector.finished());
+  collector.on_lifecycle(wire::lifecycle_msg(ended.back(), msg::LifecycleEvent::EXITED, 0, ended.back().end_t_s, 5));
+  EXPECT_TRUE(collector.finished());
+  // Without a schedule (0), the final clock and no aircraft in flight suffice.
+  ResultCollector unknown(5);
+  unknown.on_clock(final_clock);
+  EXPECT_TRUE(unknown.finished());
 }
 
 // The sweeps airspace_sim would publish for a world flown by the hold
