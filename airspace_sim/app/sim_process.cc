@@ -244,20 +244,31 @@ class SimProcess {
   /// (6 runs in 10 gave a result of 0 aircraft).
   void wait_for_event_readers() {
     const auto until = Clock::now() + std::chrono::seconds(10);
+    // Woken by the writers' publication-matched status; the 0.1 s slices
+    // only bound how late a stop signal is seen.
+    wire::dds::WaitSet matches;
+    const std::initializer_list<wire::dds::DataWriter*> writers{lifecycle_.raw(), clock_.raw()};
+    for (auto* w : writers) {
+      wire::dds::StatusCondition& c = w->get_statuscondition();
+      c.set_enabled_statuses(wire::dds::StatusMask::publication_matched());
+      matches.attach_condition(c);
+    }
     while (!stop_.load()) {
       bool matched = true;
-      for (auto* w : {lifecycle_.raw(), clock_.raw()}) {
+      for (auto* w : writers) {
         eprosima::fastdds::dds::PublicationMatchedStatus status;
         w->get_publication_matched_status(status);
         matched = matched && status.current_count > 0;
       }
-      if (matched) return;
+      if (matched) break;
       if (Clock::now() > until) {
         log("no reader of the lifecycle and clock events after 10 s (no supervisor?); running anyway");
-        return;
+        break;
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      wire::dds::ConditionSeq active;
+      matches.wait(active, eprosima::fastrtps::Duration_t(0.1));
     }
+    for (auto* w : writers) matches.detach_condition(w->get_statuscondition());
   }
 
   /// Whether every matched reader of `writers` acknowledged all their
