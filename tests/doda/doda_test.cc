@@ -170,14 +170,22 @@ Reference reference_probs(const nn::Model& m, const Observation& obs, int states
   for (int j = 0; j < states; ++j) r.per_state.push_back({cache.probs(0, j), cache.probs(1, j), cache.probs(2, j)});
   return r;
 }
+
+// One state, one aircraft, one random network for every reading.
+class DodaReadings : public ::testing::Test {
+ protected:
+  std::shared_ptr<const Sector> sector = testing::shipped("B");
+  std::shared_ptr<const nn::Model> model = random_model();
+  Observation obs = sample_observation(3);
+  TrackReport own = [] {
+    TrackReport r;
+    r.id = 4;
+    return r;
+  }();
+};
 }  // namespace
 
-TEST(DodaReadings, ArgmaxPlainAgentTakesTheMostProbableActionEveryTime) {
-  auto sector = testing::shipped("B");
-  const auto model = random_model();
-  const Observation obs = sample_observation(3);
-  TrackReport own;
-  own.id = 4;
+TEST_F(DodaReadings, ArgmaxPlainAgentTakesTheMostProbableActionEveryTime) {
   DodaConfig cfg;
   cfg.mode = Mode::kBaseline;
   cfg.action = ActionRule::kArgmax;
@@ -198,12 +206,7 @@ TEST(DodaReadings, ArgmaxPlainAgentTakesTheMostProbableActionEveryTime) {
   EXPECT_TRUE(other) << "probabilities " << probs[0] << " " << probs[1] << " " << probs[2];
 }
 
-TEST(DodaReadings, SoftVoteOfDaIsTheMeanOfTheDisturbedStatesProbabilities) {
-  auto sector = testing::shipped("B");
-  const auto model = random_model();
-  const Observation obs = sample_observation(3);
-  TrackReport own;
-  own.id = 4;
+TEST_F(DodaReadings, SoftVoteOfDaIsTheMeanOfTheDisturbedStatesProbabilities) {
   for (ActionRule rule : {ActionRule::kSample, ActionRule::kArgmax}) {
     DodaConfig cfg;
     cfg.mode = Mode::kAugment;
@@ -224,12 +227,7 @@ TEST(DodaReadings, SoftVoteOfDaIsTheMeanOfTheDisturbedStatesProbabilities) {
   }
 }
 
-TEST(DodaReadings, HardArgmaxDaIsTheMajorityOfEachStatesMostProbableAction) {
-  auto sector = testing::shipped("B");
-  const auto model = random_model();
-  const Observation obs = sample_observation(3);
-  TrackReport own;
-  own.id = 4;
+TEST_F(DodaReadings, HardArgmaxDaIsTheMajorityOfEachStatesMostProbableAction) {
   DodaConfig cfg;
   cfg.mode = Mode::kAugment;
   cfg.action = ActionRule::kArgmax;
@@ -249,12 +247,7 @@ TEST(DodaReadings, HardArgmaxDaIsTheMajorityOfEachStatesMostProbableAction) {
   }
 }
 
-TEST(DodaReadings, EveryCombinationGivesAValidRepeatableDecision) {
-  auto sector = testing::shipped("B");
-  const auto model = random_model();
-  const Observation obs = sample_observation(3);
-  TrackReport own;
-  own.id = 4;
+TEST_F(DodaReadings, EveryCombinationGivesAValidRepeatableDecision) {
   for (Mode mode : {Mode::kBaseline, Mode::kDropout, Mode::kAugment, Mode::kBoth}) {
     for (ActionRule action : {ActionRule::kSample, ActionRule::kArgmax}) {
       for (VoteRule vote : {VoteRule::kHard, VoteRule::kSoft}) {

@@ -41,6 +41,16 @@ TEST(LaunchPlan, StartsTheFirstAircraftAtOnceAndOthersAheadOfTheirSpawn) {
 
 // A world's lifecycle and separation events, turned into samples, give the
 // collector exactly the in-process result.
+// The clock sample that ends run `run_id` where `world` ended.
+msg::SimClock final_clock_of(const World& world, std::uint64_t run_id) {
+  msg::SimClock c;
+  c.run_id(run_id);
+  c.step(world.step());
+  c.t_s(world.t_s());
+  c.phase(msg::RunPhase::RUN_FINISHED);
+  return c;
+}
+
 TEST(ResultCollector, EventsFromTheWireRebuildTheInProcessResult) {
   auto sector = testing::shipped("B");
   HoldPolicy hold;
@@ -75,11 +85,7 @@ TEST(ResultCollector, EventsFromTheWireRebuildTheInProcessResult) {
     }
   }
   EXPECT_FALSE(collector.finished());  // no final clock yet
-  msg::SimClock final_clock;
-  final_clock.run_id(5);
-  final_clock.step(world.step());
-  final_clock.t_s(world.t_s());
-  final_clock.phase(msg::RunPhase::RUN_FINISHED);
+  const msg::SimClock final_clock = final_clock_of(world, 5);
   collector.on_clock(final_clock);
   ASSERT_TRUE(collector.finished());
   const SimulationResult wire_result = collector.result(0, 11);
@@ -114,11 +120,7 @@ TEST(ResultCollector, AFinalClockBeforeTheLastEndsDoesNotFinish) {
   for (std::size_t i = 0; i + 1 < ended.size(); ++i) {  // all ends but the last
     collector.on_lifecycle(wire::lifecycle_msg(ended[i], msg::LifecycleEvent::EXITED, 0, ended[i].end_t_s, 5));
   }
-  msg::SimClock final_clock;
-  final_clock.run_id(5);
-  final_clock.step(world.step());
-  final_clock.t_s(world.t_s());
-  final_clock.phase(msg::RunPhase::RUN_FINISHED);
+  const msg::SimClock final_clock = final_clock_of(world, 5);
   collector.on_clock(final_clock);
   EXPECT_FALSE(collector.finished());
   collector.on_lifecycle(wire::lifecycle_msg(ended.back(), msg::LifecycleEvent::EXITED, 0, ended.back().end_t_s, 5));
