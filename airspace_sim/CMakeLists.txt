@@ -30,6 +30,7 @@ add_library(atc_airspace STATIC
   traffic/spawn_schedule.cc
   traffic/performance.cc
   util/atomic_file.cc
+  util/display_path.cc
   util/format.cc
   util/mapped_file.cc
   util/output_dir.cc

@@ -10,6 +10,7 @@
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/traffic/spawn_schedule.h"
+#include "airspace_sim/util/display_path.h"
 #include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
@@ -148,7 +149,7 @@ class Supervisor {
     }
     bar.finish();
     const RunDescription run{"supervisor (distributed, " + std::string(o_.realtime ? "real time" : "lockstep") + ")",
-                             o_.policy.name, policy_.details, describe(surveillance_) + " (QoS " + o_.qos + ")",
+                             o_.policy.name, policy_.details, describe(surveillance_) + " (QoS " + display_path(o_.qos) + ")",
                              o_.seed, static_cast<int>(results.size())};
     const std::string files = write_run_outputs(o_.out_dir, *sector_, run, results);
     std::printf("%s", format_summary(*sector_, run, summarize_run(results)).c_str());

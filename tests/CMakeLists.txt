@@ -97,3 +97,5 @@ add_test(NAME layout.cycle_detected COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lay
 # Two test runs on one host at once: the same DDS tests twice, same domains.
 add_test(NAME tests.parallel_suites COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel_suites_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(tests.parallel_suites PROPERTIES TIMEOUT 300 LABELS runtime SKIP_RETURN_CODE 77)
+# Committed files name no path of the machine that made them.
+add_test(NAME layout.no_machine_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout/no_machine_paths_test.sh ${PROJECT_SOURCE_DIR})

@@ -14,6 +14,7 @@
 
 #include "airspace_sim/geo/units.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/display_path.h"
 #include "airspace_sim/util/format.h"
 
 namespace atc {
@@ -32,7 +33,7 @@ const char* status_name(FlightStatus s) {
 std::string header(const Sector& sector, const RunDescription& run) {
   const Scenario& s = sector.scenario();
   std::string h;
-  h += "# ATC-DODA " + run.tool + ": scenario " + s.name + " (" + s.source + ")\n";
+  h += "# ATC-DODA " + run.tool + ": scenario " + s.name + " (" + display_path(s.source) + ")\n";
   h += fmt("# density %s (inter-arrival %.0f-%.0f s), %d aircraft per simulation\n", s.traffic.density.c_str(),
            s.traffic.interarrival.min_s, s.traffic.interarrival.max_s, s.traffic.total_aircraft);
   h += "# policy " + run.policy + (run.policy_details.empty() ? "" : " (" + run.policy_details + ")") + "\n";
@@ -251,7 +252,7 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
   nlohmann::ordered_json j;
   j["tool"] = run.tool;
   j["scenario"] = {{"name", sc.name},
-                   {"source", sc.source},
+                   {"source", display_path(sc.source)},
                    {"density", sc.traffic.density},
                    {"interarrival_min_s", sc.traffic.interarrival.min_s},
                    {"interarrival_max_s", sc.traffic.interarrival.max_s},

@@ -13,6 +13,7 @@
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/atomic_file.h"
+#include "airspace_sim/util/display_path.h"
 #include "airspace_sim/util/parallel_for.h"
 #include "doda/catalog/policy_options.h"
 #include "doda/nn/model_file.h"
@@ -146,7 +147,7 @@ bool CellRunner::run_in_process(const Cell& cell, ProgressBar& bar) {
   }
   if (stop_.load()) return false;
   const RunDescription run{"atc_experiment " + spec_.name, cell.policy, policy.details,
-                           describe(config.surveillance) + " (QoS " + qos + ")", spec_.seed, spec_.simulations};
+                           describe(config.surveillance) + " (QoS " + display_path(qos) + ")", spec_.seed, spec_.simulations};
   write_run_outputs(cell_dir(cell), *sector, run, results);
   if (spec_.trajectories && !results.empty() && !results[0].tracks.empty()) {
     write_trajectory(out_dir_ + "/plots/trajectory_" + cell.name() + ".dat", *sector, results[0]);

@@ -14,6 +14,7 @@
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/util/display_path.h"
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/parallel_for.h"
 #include "airspace_sim/util/progress_bar.h"
@@ -50,7 +51,7 @@ int run(const Options& opt, std::atomic<bool>& stop) {
   config.observation = policy.observation;
   config.surveillance = atc::wire::surveillance_from_profile(opt.qos);
   atc::RunDescription run{"atc_run", opt.policy.name, policy.details,
-                          atc::describe(config.surveillance) + " (QoS " + opt.qos + ")", opt.seed, opt.simulations};
+                          atc::describe(config.surveillance) + " (QoS " + atc::display_path(opt.qos) + ")", opt.seed, opt.simulations};
 
   atc::prepare_output_dir(opt.out_dir, "--out");  // before the simulations, not after them
   std::vector<atc::SimulationResult> results(static_cast<std::size_t>(opt.simulations));
