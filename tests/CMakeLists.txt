@@ -11,6 +11,7 @@ add_executable(atc_unit_tests
   core/kinematics_test.cc
   core/observation_test.cc
   core/paired_tests_test.cc
+  core/parallel_for_test.cc
   core/reward_test.cc
   core/run_outputs_test.cc
   core/scenario_errors_test.cc
@@ -34,6 +35,7 @@ target_link_libraries(atc_unit_tests PRIVATE atc_wire)
 # Unit tests of the runtime's parts (DDS types; real participants only in
 # the participant-id and sweep-size tests, each on its own domain).
 add_executable(atc_runtime_unit_tests
+  runtime/event_loop_test.cc
   runtime/inbox_test.cc
   runtime/node_ids_test.cc
   runtime/sweep_size_test.cc
