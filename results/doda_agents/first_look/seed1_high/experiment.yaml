@@ -1,0 +1,11 @@
+name: seed1_high
+description: DODA gain of the case-A agent of seed 1 on the unseen cases (a first look, issue 20).
+cases: [B, C, D]
+densities: [high]
+profiles: [clean]
+policies: [baseline, da+do]
+simulations: 100
+seed: 1
+reference: baseline
+trajectories: false
+model: doda/models/d2mav_a_case_a.model

@@ -1,0 +1,11 @@
+name: seed5_default
+description: DODA gain of the case-A agent of seed 5 on the unseen cases (a first look, issue 20).
+cases: [B, C, D]
+densities: [default]
+profiles: [clean]
+policies: [baseline, da+do]
+simulations: 100
+seed: 1
+reference: baseline
+trajectories: false
+model: doda/models/case_a_seed5.model
