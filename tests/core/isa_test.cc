@@ -6,7 +6,8 @@
 namespace atc {
 namespace {
 
-// method.md: CAS 156 kt and 346 kt at FL250 give TAS 118.548 and 253.39 m/s.
+// CAS 156 kt and 346 kt at FL250 give TAS 118.548 and 253.39 m/s (the ISA
+// conversion of the original D2MAV-A environment, airspace_sim/README.md).
 TEST(Isa, CasToTasAtFl250MatchesTheNormalisationConstants) {
   const double h = units::ft_to_m(25000);
   EXPECT_NEAR(isa::cas_to_tas(units::kts_to_mps(156), h), 118.548, 0.001);

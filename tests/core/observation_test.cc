@@ -147,7 +147,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, ObservationEachCase,
                                            CaseGeometry{"C", 3, 3}, CaseGeometry{"D", 4, 5}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
-// method.md's geometry facts about the shipped cases.
+// The geometry of the shipped cases as the paper and airspace_sim/scenarios/README.md give it.
 TEST(Cases, RouteLengthsAndCrossingAnglesMatchMethodMd) {
   auto a = testing::shipped("A");
   EXPECT_NEAR(units::m_to_nm(a->routes().route(0).length_m), 224.6, 1.0);
