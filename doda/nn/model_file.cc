@@ -8,26 +8,12 @@
 
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/mapped_file.h"
+#include "doda/nn/binary_io.h"
 
 namespace atc::nn {
 namespace {
 
 constexpr char kMagic[8] = {'A', 'T', 'C', 'D', '2', 'M', 'A', 'V'};
-
-template <typename T>
-void put(std::string& out, T v) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  char bytes[sizeof(T)];
-  std::memcpy(bytes, &v, sizeof(T));  // little-endian host (x86-64)
-  out.append(bytes, sizeof(T));
-}
-
-// CRC-32 (ISO-HDLC, as zip and PNG): zlib's is ~10x faster than Boost's
-// table-driven one (0.15 vs 1.6 ms for the shipped model), and every agent
-// process checks the model it loads.
-std::uint32_t crc32(const char* data, std::size_t n) {
-  return static_cast<std::uint32_t>(::crc32_z(0UL, reinterpret_cast<const Bytef*>(data), n));
-}
 
 nlohmann::ordered_json to_json(const ModelInfo& m) {
   nlohmann::ordered_json j;

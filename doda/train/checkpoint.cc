@@ -7,22 +7,15 @@
 #include <stdexcept>
 
 #include "airspace_sim/util/atomic_file.h"
+#include "doda/nn/binary_io.h"
 
 namespace atc::train {
 namespace {
 
+using nn::crc32;
+using nn::put;
+
 constexpr char kMagic[8] = {'A', 'T', 'C', 'C', 'K', 'P', 'T', '1'};
-
-std::uint32_t crc32(const char* data, std::size_t n) {
-  return static_cast<std::uint32_t>(::crc32_z(0UL, reinterpret_cast<const Bytef*>(data), n));
-}
-
-template <typename T>
-void put(std::string& out, T v) {
-  char bytes[sizeof(T)];
-  std::memcpy(bytes, &v, sizeof(T));  // little-endian host (x86-64)
-  out.append(bytes, sizeof(T));
-}
 
 void put_floats(std::string& out, const nn::Vector<float>& v) {
   out.append(reinterpret_cast<const char*>(v.data()), static_cast<std::size_t>(v.size()) * sizeof(float));
