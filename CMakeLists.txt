@@ -65,8 +65,10 @@ target_compile_options(atc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 # Every target includes from the repository root: #include "airspace_sim/...".
 add_library(atc_root_include INTERFACE)
 target_include_directories(atc_root_include INTERFACE ${PROJECT_SOURCE_DIR})
+# No checkout path is compiled in: programs find their data at run time
+# (airspace_sim/util/data_dir.h); only the tests know the source directory.
 target_compile_definitions(atc_root_include INTERFACE
-  ATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ATC_ISA_LEVEL="${ATC_ISA}")
+  ATC_ISA_LEVEL="${ATC_ISA}" ATC_VERSION="${PROJECT_VERSION}")
 
 enable_testing()
 
@@ -84,3 +86,5 @@ add_subdirectory(tools)
 if(ATC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+# cmake --install and the Debian package (deploy/package.sh).
+include(deploy/install.cmake)

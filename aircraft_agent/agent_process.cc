@@ -50,11 +50,12 @@ class Agent {
                     [this](wire::PeerEvent e, const std::string& peer) {
                       log("peer " + peer + (e == wire::PeerEvent::kDropped ? " dropped: nothing heard from it for its lease"
                                                                            : " found again after its lease had expired"));
-                    }}),
+                    },
+                .security = {o.keystore, wire::agent_identity(o.aircraft)}}),
         sweeps_(node_.reader<msg::RadarSweep>()),
         advisories_(node_.writer<msg::SpeedAdvisory>([&](wire::dds::DataWriterQos& q) {
           if (o.deadline_s > 0.0) q.deadline().period = eprosima::fastrtps::Duration_t(o.deadline_s);
-        })),
+        }, {wire::advisory_partition(o.aircraft)})),  // what binds it to its aircraft (security.h)
         // The surveillance model is a property of this agent's own sweep reader (its QoS profile).
         picture_(sector_->routes(), surveillance_from_properties(properties_of(sweeps_.raw())), o.seed,
                  sector_->decision_interval_s()),
@@ -131,7 +132,7 @@ class Agent {
     return ended;
   }
 
-  bool from_simulator(const eprosima::fastrtps::rtps::GUID_t& writer) const { return wire::written_by(writer, o_.sim_pid); }
+  bool from_simulator(const eprosima::fastrtps::rtps::GUID_t& writer) const { return node_.written_by(writer, o_.sim_pid); }
 
   /// `run_over`: the simulator has finished (and is being stopped), so
   /// nobody needs the instance's end, and waiting for its acknowledgement

@@ -27,6 +27,7 @@ struct AgentOptions {
   double deadline_s = 0.0;         // real time: offered advisory deadline (0: none)
   int domain = 0;
   std::string qos;
+  std::string keystore;            // --secure: DDS-Security keystore (empty: plain DDS)
   double start_timeout_s = 120.0;  // give up if the aircraft never appears
   // Leave (exit 4, the supervisor starts a replacement) if no sweep of the
   // simulator arrived by then: the sweeps do not reach this process. Seen

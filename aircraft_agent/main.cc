@@ -5,6 +5,7 @@
 #include <atomic>
 
 #include "aircraft_agent/agent_process.h"
+#include "airspace_sim/cli/data_dir_option.h"
 #include "airspace_sim/cli/options.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--run-id", o.run_id, "Identifier of the simulation on the wire")->required();
   atc::wire::add_domain_option(app, o.domain);
   atc::wire::add_qos_option(app, qos);
+  atc::wire::add_secure_option(app, o.keystore);
   app.add_option("--start-timeout", o.start_timeout_s, "Seconds to wait for the aircraft to appear")->check(atc::finite_positive());
   app.add_option("--first-sweep-timeout", o.first_sweep_timeout_s,
                  "Seconds to wait for the simulator's first radar sweep before leaving (exit 4) for a replacement")
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--deadline", o.deadline_s, "Real time: seconds within which each advisory is due (0: none)")
       ->check(atc::finite_in(0.0, 3600.0));
   app.add_option("--trace", o.trace_path, "Write every observation and decision to this CSV file");
+  atc::add_data_dir_option(app);
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::atomic<bool>& stop = atc::stop_on_signals(atc::kRunProcessStopGraceS);  // SIGINT/SIGTERM: stop at the next wake-up

@@ -11,14 +11,18 @@ add_library(atc_airspace STATIC
   observation/observation.cc
   policy/baseline_policies.cc
   policy/policy.cc
+  results/bluesky_export.cc
   results/run_outputs.cc
   reward/reward.cc
   routes/route_network.cc
   scenario/bluesky_scn.cc
   scenario/density.cc
+  scenario/on_los.cc
   scenario/overrides.cc
+  scenario/procedural.cc
   scenario/scenario_error.cc
   scenario/scenario_file.cc
+  scenario/schedule_csv.cc
   scenario/synthetic.cc
   scenario/validate.cc
   sector/sector.cc
@@ -30,6 +34,7 @@ add_library(atc_airspace STATIC
   traffic/spawn_schedule.cc
   traffic/performance.cc
   util/atomic_file.cc
+  util/data_dir.cc
   util/display_path.cc
   util/format.cc
   util/mapped_file.cc
@@ -44,7 +49,7 @@ target_link_libraries(atc_airspace
   PRIVATE atc_warnings yaml-cpp nlohmann_json::nlohmann_json)
 
 # Command-line options shared by every executable (sector, seeds, checks).
-add_library(atc_cli STATIC cli/options.cc cli/config_file.cc)
+add_library(atc_cli STATIC cli/options.cc cli/config_file.cc cli/data_dir_option.cc)
 target_link_libraries(atc_cli PUBLIC atc_airspace CLI11::CLI11 PRIVATE atc_warnings)
 
 add_executable(atc_core_bench bench/core_bench.cc)

@@ -14,12 +14,19 @@ JOBS=${JOBS:-2}
 # profile registry), zlib (the model file checksum), GoogleTest. Run time: fastdds-tools (shm clean, discovery server), iproute2
 # and nftables (LAN tests: namespaces, loss), gnuplot (plots), procps (soak: ps,
 # pgrep), python3 (QoS profile generator deploy/qos/make_profile.py, LAN tests).
+# Packaging: dpkg-dev and file (CPack's dpkg-shlibdeps, deploy/package.sh),
+# systemd (systemd-analyze verify of the launcher unit). Interop test: Cyclone
+# DDS (cyclonedds-dev: library, headers and idlc) as a non-Fast-DDS subscriber.
 PACKAGES=(
   g++ cmake make cpp
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev libgtest-dev zlib1g-dev
   iproute2 nftables procps gnuplot-nox python3
+  dpkg-dev file systemd gcc cyclonedds-dev
 )
+# Tests only (deploy/test.sh sets ATC_SETUP_TESTS=1, so the main job's set-up
+# stays lean): chromium, the headless browser of the viewer's tests (tests/view).
+[ "${ATC_SETUP_TESTS:-0}" != 1 ] || PACKAGES+=(chromium)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -41,7 +41,10 @@ add_library(atc_wire STATIC
   wire/mapping.cc
   wire/node.cc
   wire/peer_log.cc
+  wire/port_mapping.cc
   wire/qos_profile.cc
   wire/sample_checks.cc
+  wire/security.cc
 )
-target_link_libraries(atc_wire PUBLIC atc_msg atc_airspace CLI11::CLI11 PRIVATE tinyxml2::tinyxml2 atc_warnings)
+find_package(OpenSSL 3 REQUIRED)  # the keystore checks (wire/security.cc); Fast DDS's plugins use the same library
+target_link_libraries(atc_wire PUBLIC atc_msg atc_airspace CLI11::CLI11 PRIVATE tinyxml2::tinyxml2 OpenSSL::Crypto atc_warnings)

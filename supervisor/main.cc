@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "airspace_sim/cli/data_dir_option.h"
 #include "airspace_sim/cli/config_file.h"
 #include "airspace_sim/cli/options.h"
 #include "airspace_sim/util/log.h"
@@ -14,6 +15,7 @@
 #include "idl/wire/dds_options.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/supervisor.h"
+#include "supervisor/view_child.h"
 
 int main(int argc, char** argv) {
   atc::SupervisorOptions o;
@@ -29,6 +31,13 @@ int main(int argc, char** argv) {
   atc::add_seed_option(app, o.seed, "Seed of the first simulation; simulation i uses seed + i");
   atc::wire::add_domain_option(app, o.domain);
   atc::wire::add_qos_option(app, qos);
+  atc::wire::add_secure_option(app, o.keystore);
+  bool insecure = false;
+  atc::wire::add_insecure_flag(app, insecure);
+  std::string lan_warning;  // a LAN run is secure unless --insecure is said
+  app.callback([&] {
+    if (o.hosts > 0 || !o.sim_host.empty()) lan_warning = atc::wire::lan_security_warning("supervisor", o.keystore, insecure);
+  });
   auto* realtime = app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
   app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second")
       ->check(atc::finite_in(0.01, 10000.0))
@@ -52,6 +61,10 @@ int main(int argc, char** argv) {
   app.add_flag("--record-tracks", o.record_tracks,
                "Also write tracks.csv (every aircraft's position each step, from the radar sweeps), as atc_run does");
   app.add_flag("--quiet", o.quiet, "No progress bar");
+  app.add_option("--view", o.view,
+                 "Start the live view (atc_view) beside the run and print its URL: [ADDR:]PORT, on 127.0.0.1 "
+                 "unless an address is given")
+      ->check(CLI::Validator([](std::string& v) { return atc::check_view_address(v); }, "[ADDR:]PORT"));
   app.add_option("--hosts", o.hosts,
                  "LAN: place the agents on host launchers (atc_launcher), waiting for this many; 0: all here. "
                  "Rule: the live host with the lowest share of its capacity in use, ties by name; "
@@ -62,7 +75,9 @@ int main(int argc, char** argv) {
       ->check(atc::finite_in(1.5, 3600.0));
   app.add_option("--wait-hosts", o.wait_hosts_s, "LAN: seconds to wait for the launchers at start")
       ->check(atc::finite_in(0.0, 3600.0));
+  atc::add_data_dir_option(app);
   if (const std::optional<int> code = atc::parse_command_line(app, argc, argv, "supervisor")) return *code;
+  if (!lan_warning.empty()) std::fprintf(stderr, "%s\n", lan_warning.c_str());
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: stop every child, write nothing, exit 130
   try {

@@ -46,11 +46,13 @@ struct SimulationDriver::Simulation {
   std::optional<Clock::time_point> sim_exit{};  // when the simulator was first seen gone
   int lost_liveliness = 0;
   bool sweep_wait_logged = false;
+  bool secure = false;  // DDS-Security on (--secure)
 
   std::string agents_log() const { return stem + "_agents.log"; }
   /// Only the simulator this supervisor started may report events.
   bool from_sim(const eprosima::fastrtps::rtps::GUID_t& writer) {
-    const bool ok = wire::written_by(writer, static_cast<std::uint32_t>(sim->pid()));
+    // Secure: access control lets only airspace_sim write events (no pid in its GUID then).
+    const bool ok = secure || wire::written_by(writer, static_cast<std::uint32_t>(sim->pid()));
     counts.foreign_samples += ok ? 0 : 1;
     return ok;
   }
@@ -84,6 +86,7 @@ std::optional<SimulationResult> SimulationDriver::run(int index, ProgressBar& ba
                .plan = LaunchPlan(std::move(schedule), sector_->decision_interval_s(), o_.launch_lead_s,
                                   o_.max_waiting_agents),
                .collector = ResultCollector(run_id, scheduled)};
+  s.secure = !o_.keystore.empty();
   if (!start_simulator(s)) return std::nullopt;
 
   s.start = Clock::now();
@@ -115,6 +118,7 @@ std::vector<std::string> SimulationDriver::common_args(std::uint64_t seed, std::
   std::vector<std::string> a = o_.scenario.to_args();
   a.insert(a.end(), {"--seed", std::to_string(seed), "--run-id", std::to_string(run_id), "--domain",
                      std::to_string(o_.domain), "--qos", o_.qos});
+  if (!o_.keystore.empty()) a.insert(a.end(), {"--secure", o_.keystore});
   return a;
 }
 

@@ -16,6 +16,7 @@
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/progress_bar.h"
 #include "idl/wire/node.h"
+#include "idl/wire/port_mapping.h"
 #include "idl/wire/qos_profile.h"
 #include "idl/wire/reader_events.h"
 #include "supervisor/process/child_process.h"
@@ -23,6 +24,7 @@
 #include "supervisor/lan/launch_client.h"
 #include "supervisor/run_state.h"
 #include "supervisor/simulation_driver.h"
+#include "supervisor/view_child.h"
 
 namespace atc {
 namespace {
@@ -45,6 +47,7 @@ class Supervisor {
       if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
     }
     check_seed_span(o.seed, o.simulations);
+    for (const std::string& note : sector_->scenario().import_notes) std::fprintf(stderr, "supervisor: %s\n", note.c_str());
     wire::load_qos_profile(o.qos);  // Fast DDS's own reading of it, which the surveillance check above does not do
     prepare_output_dir(o.out_dir, "--out");
   }
@@ -53,11 +56,26 @@ class Supervisor {
     // Declared before the node: they outlive its readers (reader_events.h).
     EventLoop loop(stop_);
     wire::ReaderEvents events([&loop] { loop.notify(); });
+    // This host's participants at most: the supervisor, airspace_sim, the
+    // agents unless launchers run them, two observers. They fit the RTPS
+    // standard ports but in big runs (port_mapping.h); the children inherit it.
+    const int agents_here = o_.hosts > 0 ? 0 : static_cast<int>(make_spawn_schedule(sector_->scenario(), o_.seed).size());
+    ports_ = wire::choose_port_mapping(2 + agents_here + 2);
+    log("DDS ports: " + wire::describe(ports_));
+    // --view: the live view, a child stopped when the run ends (view_child.h);
+    // started after the port mapping is chosen, which it inherits.
+    std::unique_ptr<ChildProcess> viewer;
+    if (!o_.view.empty()) {
+      viewer = start_viewer(o_);
+      log("live view: " + view_url(o_.view) + " (atc_view, pid " + std::to_string(viewer->pid()) + "; log " +
+          o_.out_dir + "/logs/view.log)");
+    }
     wire::Node node({.domain_id = o_.domain,
                      .qos_profile = o_.qos,
                      .name = "supervisor",
                      .participant_id = wire::kSupervisorParticipantId,
-                     .on_peer_event = wire::log_peers_found_again("supervisor")});
+                     .on_peer_event = wire::log_peers_found_again("supervisor"),
+                     .security = {o_.keystore, "supervisor"}});
     SupervisorEndpoints dds;
     dds.lifecycle = node.reader<msg::AircraftLifecycle>();
     dds.separation = node.reader<msg::SeparationEvent>();
@@ -69,7 +87,7 @@ class Supervisor {
       q.history().kind = wire::dds::KEEP_LAST_HISTORY_QOS;
       q.history().depth = 1;
       q.resource_limits().max_samples_per_instance = 1;
-    });
+    }, {wire::kAllAdvisoryPartitions});
     dds.roster = node.writer<msg::AgentRoster>();
     // --record-tracks: the radar sweeps, which carry every aircraft's true
     // state each step (the profile's reader: reliable, keep-all, and
@@ -155,6 +173,7 @@ class Supervisor {
     std::printf("%s", format_summary(*sector_, run, summarize_run(results)).c_str());
     std::printf("agent processes started: %ld (replacements: %ld)\n", counters_.agents_started,
                 counters_.replacements);
+    std::printf("DDS ports: %s\n", wire::describe(ports_).c_str());
     std::printf("results: %s/ (%s); logs: %s/logs/\n", o_.out_dir.c_str(), files.c_str(), o_.out_dir.c_str());
     std::fflush(stdout);  // before the verdict below, on stderr
     if (const std::string why = forced_holds_verdict(results); !why.empty()) return fail(3, why);
@@ -203,6 +222,7 @@ class Supervisor {
   SupervisorCounters counters_;
   std::string failure_;
   std::shared_ptr<const Sector> sector_;
+  wire::PortMapping ports_ = wire::PortMapping::kStandard;
   PolicyBundle policy_;
   SurveillanceModel surveillance_;
   Executables exe_;

@@ -31,6 +31,7 @@ struct SupervisorOptions {
   std::uint64_t seed = 1;          // simulation i uses seed + i
   int domain = 0;
   std::string qos;                 // resolved profile path
+  std::string keystore;            // --secure: DDS-Security keystore (empty: plain DDS)
   bool realtime = false;
   double time_scale = 1.0;
   double launch_lead_s = 1.5;      // wall seconds an agent starts before its aircraft
@@ -44,6 +45,7 @@ struct SupervisorOptions {
   bool agent_traces = false;       // each agent writes logs/sim_NNNN_aircraft_MMM.trace.csv
   bool record_tracks = false;      // also write tracks.csv, from the radar sweeps (as atc_run --record-tracks)
   bool quiet = false;
+  std::string view;                // [ADDR:]PORT: start atc_view beside the run (view_child.h); "": none
   double stop_after_s = 0.0;       // > 0: start no simulation after this much wall time (soak)
   // LAN (host launchers, see supervisor/lan/): 0 hosts runs everything here.
   int hosts = 0;                   // place agents on host launchers; wait for this many

@@ -4,17 +4,21 @@ include(GoogleTest)
 # Unit tests of the simulation core, the policies and the wire types.
 add_executable(atc_unit_tests
   core/baseline_policies_test.cc
+  core/bluesky_scn_test.cc
   core/cli_options_test.cc
   core/config_file_test.cc
   core/determinism_test.cc
   core/isa_test.cc
   core/kinematics_test.cc
+  core/los_handling_test.cc
   core/observation_test.cc
   core/paired_tests_test.cc
   core/parallel_for_test.cc
+  core/procedural_sector_test.cc
   core/reward_test.cc
   core/run_outputs_test.cc
   core/scenario_errors_test.cc
+  core/schedule_test.cc
   core/spawn_schedule_test.cc
   core/stop_signal_test.cc
   core/surveillance_test.cc
@@ -23,6 +27,7 @@ add_executable(atc_unit_tests
   doda/doda_test.cc
   doda/gae_test.cc
   doda/gradient_test.cc
+  doda/isa_levels_test.cc
   doda/small_matmul_test.cc
   doda/training_test.cc
   idl/round_trip_test.cc
@@ -38,10 +43,12 @@ add_executable(atc_runtime_unit_tests
   runtime/event_loop_test.cc
   runtime/inbox_test.cc
   runtime/node_ids_test.cc
+  runtime/security_test.cc
   runtime/sweep_size_test.cc
   runtime/supervisor_parts_test.cc
 )
 target_include_directories(atc_runtime_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(atc_runtime_unit_tests PRIVATE ATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(atc_runtime_unit_tests PRIVATE atc_supervisor atc_agent atc_sim_parts GTest::gtest_main atc_warnings)
 # Its DDS tests run in a network namespace of their own (isolate_net.sh).
 set_target_properties(atc_runtime_unit_tests PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/isolate_exec.sh)
@@ -55,6 +62,8 @@ add_test(NAME cli.runner_repeatable COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli
          $<TARGET_FILE:atc_run>)
 add_test(NAME cli.runner_full_disk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_full_disk_test.sh
          $<TARGET_FILE:atc_run>)
+add_test(NAME cli.runner_schedule COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_schedule_test.sh
+         $<TARGET_FILE:atc_run>)
 # Tests run two at a time: each DDS test needs a domain of its own.
 add_test(NAME tests.domains_unique COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/domains_unique_test.sh)
 
@@ -67,9 +76,15 @@ target_link_libraries(atc_observer PRIVATE atc_wire CLI11::CLI11 atc_warnings)
 
 # Multi-process tests: real processes over real DDS, one domain id each.
 foreach(_t lockstep_equals_inprocess noise_profile kill_agent sigterm bad_config foreign_input realtime_deadline
-    supervisor_restart failed_run)
+    supervisor_restart failed_run schedule_continue)
   add_test(NAME runtime.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/${_t}_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(runtime.${_t} PROPERTIES TIMEOUT 300 LABELS runtime)
+endforeach()
+# DDS-Security (deploy/security): attacks on a secure run that must fail,
+# and every kind of bad keystore refused before anything starts.
+foreach(_t attacks bad_keystore)
+  add_test(NAME security.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/security_${_t}_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(security.${_t} PROPERTIES TIMEOUT 300 LABELS runtime)
 endforeach()
 
 # The test LAN of network namespaces (deploy/lan/netns_lan.sh), no DDS: root
@@ -90,6 +105,9 @@ endforeach()
 # distributed = in-process.
 add_test(NAME experiment.pipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment/pipeline_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(experiment.pipeline PROPERTIES TIMEOUT 600)
+# The DODA study (issue 20) on a reduced grid: verdict and sweep files, pooled tables.
+add_test(NAME experiment.doda_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiment/doda_study_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(experiment.doda_study PROPERTIES TIMEOUT 300)
 
 # The architecture: no two source folders include each other, directly or
 # through others; and the check itself finds a cycle planted in a copy.
@@ -99,5 +117,26 @@ add_test(NAME layout.cycle_detected COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lay
 # Two test runs on one host at once: the same DDS tests twice, same domains.
 add_test(NAME tests.parallel_suites COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel_suites_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(tests.parallel_suites PROPERTIES TIMEOUT 300 LABELS runtime SKIP_RETURN_CODE 77)
+# The Debian package installed into a fresh root and run on a namespace
+# LAN with the checkout hidden (install_deb_test.sh): root only.
+add_test(NAME install.deb_on_fresh_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/install_deb_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.deb_on_fresh_root PROPERTIES TIMEOUT 300 LABELS runtime SKIP_RETURN_CODE 77)
+# A non-Fast-DDS subscriber: Cyclone DDS, its type made by its own idlc from
+# the project's IDL, reads atc/aircraft_state of a real run.
+find_package(CycloneDDS QUIET)
+if(CycloneDDS_FOUND)
+  enable_language(C)
+  idlc_generate(TARGET atc_cyclone_types FILES ${PROJECT_SOURCE_DIR}/idl/aircraft_state.idl)
+  add_executable(atc_cyclone_subscriber interop/cyclone_state_subscriber.c)
+  target_link_libraries(atc_cyclone_subscriber PRIVATE atc_cyclone_types CycloneDDS::ddsc)
+  add_test(NAME interop.cyclone_subscriber COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_interop_test.sh
+           ${PROJECT_BINARY_DIR} $<TARGET_FILE:atc_cyclone_subscriber> ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone.xml)
+else()
+  add_test(NAME interop.cyclone_subscriber COMMAND sh -c "echo 'skipped: cyclonedds-dev not installed (deploy/setup.sh installs it)'; exit 77")
+endif()
+set_tests_properties(interop.cyclone_subscriber PROPERTIES TIMEOUT 120 LABELS runtime SKIP_RETURN_CODE 77)
 # Committed files name no path of the machine that made them.
 add_test(NAME layout.no_machine_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout/no_machine_paths_test.sh ${PROJECT_SOURCE_DIR})
+
+# atc_view: WebSocket protocol tests and the page in headless Chromium (tests/view/).
+add_subdirectory(view)

@@ -10,7 +10,7 @@ void AdvisoryInbox::set_agent(AircraftId id, std::uint32_t pid, std::uint32_t in
   const auto it = roster_.find(id);
   const bool same = it != roster_.end() && it->second.pid == pid && it->second.incarnation == incarnation;
   if (!same) roster_[id] = {pid, incarnation, false};
-  std::vector<std::pair<msg::SpeedAdvisory, std::uint16_t>> again;
+  std::vector<std::pair<msg::SpeedAdvisory, WriterBinding>> again;
   again.swap(held_);
   for (const auto& [a, writer] : again) offer(a, writer);
 }
@@ -30,27 +30,29 @@ std::string AdvisoryInbox::reject(const std::string& reason) {
   return reason;
 }
 
-std::string AdvisoryInbox::judge(const msg::SpeedAdvisory& a, std::uint16_t writer_pid16) const {
+std::string AdvisoryInbox::judge(const msg::SpeedAdvisory& a) const {
   const auto agent = roster_.find(a.aircraft_id());
   if (agent->second.pid == 0) return "aircraft has no agent now";
-  if (a.agent_pid() != agent->second.pid || writer_pid16 != static_cast<std::uint16_t>(agent->second.pid & 0xFFFFu)) {
+  if (a.agent_pid() != agent->second.pid) {
     return "writer is not the agent of the aircraft";
   }
   if (a.agent_incarnation() != agent->second.incarnation) return "advisory of a replaced agent";
   return "";
 }
 
-std::string AdvisoryInbox::offer(const msg::SpeedAdvisory& a, std::uint16_t writer_pid16) {
+std::string AdvisoryInbox::offer(const msg::SpeedAdvisory& a, WriterBinding writer) {
   if (std::string why = wire::check_advisory(a, run_id_, step_); !why.empty()) return reject(why);
   if (!std::binary_search(active_.begin(), active_.end(), a.aircraft_id())) {
     return reject("aircraft is not active");
   }
+  // Roster or not: only a writer bound to the aircraft speaks for it.
+  if (writer != a.aircraft_id()) return reject("writer is not the agent of the aircraft");
   if (use_roster_) {
     if (!roster_.contains(a.aircraft_id())) {  // the supervisor's entry is on its way
-      held_.emplace_back(a, writer_pid16);
+      held_.emplace_back(a, writer);
       return "";
     }
-    if (std::string why = judge(a, writer_pid16); !why.empty()) return reject(why);
+    if (std::string why = judge(a); !why.empty()) return reject(why);
   }
   if (const auto it = accepted_.find(a.aircraft_id()); it != accepted_.end()) {
     if (it->second == a) return "";  // the same sample delivered again: nothing new

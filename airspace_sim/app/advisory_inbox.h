@@ -2,7 +2,10 @@
 /// @file
 /// The advisories of one decision step, as airspace_sim receives them: which
 /// active aircraft have a valid one, which agent process may speak for each
-/// aircraft (the supervisor's roster), and what was rejected and why.
+/// aircraft (the supervisor's roster), and what was rejected and why. A
+/// writer speaks for the aircraft its binding names: the one literal
+/// advisory partition of its publisher ("aircraft_N", idl/wire/security.h),
+/// which with DDS-Security only agent N's permissions grant.
 /// Nothing here touches DDS entities, so it is tested directly.
 
 #include <cstdint>
@@ -20,7 +23,8 @@ namespace atc {
 class AdvisoryInbox final {
  public:
   /// With `use_roster` false (agents started by hand, no supervisor) any
-  /// writer may answer for an aircraft; the first valid advisory counts.
+  /// writer bound to an aircraft may answer for it, whatever its pid; the
+  /// first valid advisory counts.
   AdvisoryInbox(std::uint64_t run_id, bool use_roster) : run_id_(run_id), use_roster_(use_roster) {}
 
   /// The agent process answering for `id`; pid 0 means none (its aircraft
@@ -33,10 +37,13 @@ class AdvisoryInbox final {
   /// Starts collecting for `step`, from the `active` aircraft.
   void begin_step(std::int64_t step, std::span<const AircraftId> active);
 
-  /// Offers a received advisory and the 16-bit process id of its writer's
-  /// participant. Returns "" if it was taken or held back until the roster
-  /// knows the aircraft, else the reason it was rejected (and counts it).
-  std::string offer(const msg::SpeedAdvisory& a, std::uint16_t writer_pid16);
+  /// The aircraft a writer is bound to (nullopt: none).
+  using WriterBinding = std::optional<AircraftId>;
+
+  /// Offers a received advisory and its writer's binding. Returns "" if it
+  /// was taken or held back until the roster knows the aircraft, else the
+  /// reason it was rejected (and counts it).
+  std::string offer(const msg::SpeedAdvisory& a, WriterBinding writer);
 
   /// Every active aircraft that has an agent (or is awaiting one) has answered.
   bool complete() const;
@@ -62,7 +69,7 @@ class AdvisoryInbox final {
     bool answered = false;  // has had an advisory accepted
   };
   bool waits_for(AircraftId id) const;
-  std::string judge(const msg::SpeedAdvisory& a, std::uint16_t writer_pid16) const;
+  std::string judge(const msg::SpeedAdvisory& a) const;
   std::string reject(const std::string& reason);
 
   std::uint64_t run_id_;
@@ -71,7 +78,7 @@ class AdvisoryInbox final {
   std::vector<AircraftId> active_;
   std::map<AircraftId, Agent> roster_;
   std::map<AircraftId, msg::SpeedAdvisory> accepted_;
-  std::vector<std::pair<msg::SpeedAdvisory, std::uint16_t>> held_;  // roster did not know the aircraft yet
+  std::vector<std::pair<msg::SpeedAdvisory, WriterBinding>> held_;  // roster did not know the aircraft yet
   long rejected_ = 0;
   std::map<std::string, long> reasons_;
 };

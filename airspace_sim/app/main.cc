@@ -5,6 +5,7 @@
 #include <atomic>
 #include <iostream>
 
+#include "airspace_sim/cli/data_dir_option.h"
 #include "airspace_sim/app/sim_process.h"
 #include "airspace_sim/cli/options.h"
 #include "airspace_sim/scenario/scenario_error.h"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   app.add_option("--run-id", o.run_id, "Identifier of this simulation on the wire")->required();
   atc::wire::add_domain_option(app, o.domain);
   atc::wire::add_qos_option(app, qos);
+  atc::wire::add_secure_option(app, o.keystore);
   auto* realtime = app.add_flag("--realtime", o.realtime, "Advance on the wall clock instead of lockstep");
   app.add_option("--time-scale", o.time_scale, "Real time: simulated seconds per wall second (x1, x10, ...)")
       ->check(atc::finite_in(0.01, 10000.0))
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
   app.add_option("--linger", o.linger_s, "Seconds to stay up after the end for readers to acknowledge (a supervisor ends it sooner)")
       ->check(atc::finite_non_negative());
   app.add_option("--stats", o.stats_path, "Write round-trip and step-time figures (JSON) here");
+  atc::add_data_dir_option(app);
   CLI11_PARSE(app, argc, argv);
   o.qos = atc::wire::resolve_qos_profile(qos);
   o.use_roster = !no_roster;

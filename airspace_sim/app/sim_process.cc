@@ -39,7 +39,8 @@ class SimProcess {
         sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
         world_(sector_, o.seed),
         node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "airspace_sim", .participant_id = wire::kSimParticipantId,
-               .on_peer_event = wire::log_peers_found_again("airspace_sim")}),
+               .on_peer_event = wire::log_peers_found_again("airspace_sim"),
+               .security = {o.keystore, "airspace_sim"}}),
         sweeps_(node_.writer<msg::RadarSweep>()),
         states_(node_.writer<msg::AircraftState>()),
         clock_(node_.writer<msg::SimClock>()),
@@ -51,7 +52,7 @@ class SimProcess {
           // advisories that really went missing (holding is decided at the
           // step's end regardless).
           if (o.realtime) q.deadline().period = eprosima::fastrtps::Duration_t(1.5 * 12.0 / o.time_scale);
-        })),
+        }, {wire::kAllAdvisoryPartitions})),
         roster_(node_.reader<msg::AgentRoster>()),
         // The same surveillance model the agents apply, to count its losses.
         picture_(sector_->routes(), wire::surveillance_from_profile(o.qos), o.seed, sector_->decision_interval_s()),
@@ -139,18 +140,26 @@ class SimProcess {
       roster.clear();
       roster_.take(roster);
       for (const auto& r : roster) {
-        if (!wire::written_by(r.writer, o_.supervisor_pid)) {
+        if (!node_.written_by(r.writer, o_.supervisor_pid)) {
           log_rejection_text("roster entry from a process that is not the supervisor");
         } else if (r.data.run_id() == o_.run_id) {
           inbox_.set_agent(r.data.aircraft_id(), r.data.agent_pid(), r.data.agent_incarnation());
         }
       }
-      got.clear();
+      got.swap(unbound_);  // advisories whose writer discovery had not told of yet: again
+      unbound_.clear();
       advisories_.take(got);
       for (const auto& g : got) {
-        const std::string why = inbox_.offer(g.data, wire::guid_process_id16(g.writer));
+        // The writer's binding: the aircraft of its one advisory partition.
+        const auto partitions = node_.writer_partitions(g.writer);
+        if (!partitions && Clock::now() < deadline) {
+          unbound_.push_back(g);  // its discovery is being processed on another thread
+          continue;
+        }
+        const std::string why = inbox_.offer(g.data, partitions ? wire::aircraft_of_partitions(*partitions) : std::nullopt);
         if (!why.empty()) log_rejection(g.data, why);
       }
+      got.clear();
       // Timed when usable: an advisory that waited for its agent's roster
       // entry is accepted with the roster, not when it arrived.
       for (AircraftId id : active_) {
@@ -349,6 +358,7 @@ class SimProcess {
   wire::Writer<msg::SeparationEvent> separation_;
   wire::Reader<msg::SpeedAdvisory> advisories_;
   wire::Reader<msg::AgentRoster> roster_;
+  std::vector<Received<msg::SpeedAdvisory>> unbound_;  // writer not yet known from discovery
   wire::Waiter waiter_;
   TrafficPicture picture_;
   AdvisoryInbox inbox_;

@@ -26,6 +26,7 @@ struct SimOptions {
   std::uint64_t run_id = 1;
   int domain = 0;
   std::string qos;              // resolved profile path
+  std::string keystore;            // --secure: DDS-Security keystore (empty: plain DDS)
   bool realtime = false;
   double time_scale = 1.0;      // real time: simulated seconds per wall second
   double advisory_timeout_s = 60.0;  // lockstep: hold an aircraft whose advisory has not come after this

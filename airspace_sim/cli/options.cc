@@ -38,6 +38,7 @@ std::vector<std::string> ScenarioChoice::to_args() const {
   if (overrides.density) a.insert(a.end(), {"--density", *overrides.density});
   if (overrides.interarrival) a.insert(a.end(), {"--interarrival", *overrides.interarrival});
   if (overrides.aircraft) a.insert(a.end(), {"--aircraft", std::to_string(*overrides.aircraft)});
+  if (overrides.on_los) a.insert(a.end(), {"--on-los", *overrides.on_los});
   return a;
 }
 
@@ -47,6 +48,10 @@ void add_scenario_options(CLI::App& app, ScenarioChoice& c, bool required) {
   app.add_option("--density", c.overrides.density, "Traffic density preset: default (3-6 min), high (2.6-3), low (6-10)");
   app.add_option("--interarrival", c.overrides.interarrival, "Custom inter-arrival interval MIN:MAX in seconds");
   app.add_option("--aircraft", c.overrides.aircraft, "Aircraft per simulation (scenario default: 30)");
+  app.add_option("--on-los", c.overrides.on_los,
+                 "At a loss of separation: remove both aircraft (default, the paper's) or continue flying "
+                 "(each LoS episode counted once, as BlueSky counts them)")
+      ->check(CLI::IsMember({"remove", "continue"}));
 }
 
 CLI::Option* add_seed_option(CLI::App& app, std::uint64_t& seed, const std::string& help, const std::string& name) {

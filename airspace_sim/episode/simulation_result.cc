@@ -32,6 +32,12 @@ SimulationResult summarize(std::vector<AircraftOutcome> outcomes, std::vector<Se
   }
   r.aircraft = static_cast<int>(outcomes.size());
   r.mean_flight_time_s = r.aircraft > 0 ? flight_time / r.aircraft : 0.0;
+  // By start: under LoS handling continue an episode is reported when it ends
+  // (remove reports each at its start, already in this order).
+  std::stable_sort(violations.begin(), violations.end(), [](const SeparationEvent& x, const SeparationEvent& y) {
+    if (x.t_s != y.t_s) return x.t_s < y.t_s;
+    return x.loss.a != y.loss.a ? x.loss.a < y.loss.a : x.loss.b < y.loss.b;
+  });
   r.los_events = static_cast<int>(violations.size());
   r.outcomes = std::move(outcomes);
   r.violations = std::move(violations);

@@ -44,7 +44,7 @@ struct SimulationResult {
   int aircraft = 0;           // aircraft flown
   int score = 0;              // aircraft that exited without loss of separation
   int lost_separation = 0;    // aircraft ended by a loss of separation
-  int los_events = 0;         // pairs that lost separation
+  int los_events = 0;         // pairs that lost separation (continue: LoS episodes)
   int speed_changes = 0;      // advisories other than hold, all aircraft
   int holds_forced = 0;       // steps an aircraft held because no valid advisory came
   double mean_flight_time_s = 0.0;
@@ -63,9 +63,10 @@ struct SimulationResult {
 /// one; one that ended during a step is not asked again).
 std::int64_t decision_steps(const AircraftOutcome& o, double decision_interval_s);
 
-/// The result of aircraft outcomes (any order) and the violations in the
-/// order they happened; aggregates are summed in id order, so any source of
-/// the same outcomes (a World, DDS lifecycle events) gives identical bits.
+/// The result of aircraft outcomes (any order) and the violations (any
+/// order; kept by start time, then pair); aggregates are summed in id order,
+/// so any source of the same outcomes (a World, DDS lifecycle events) gives
+/// identical bits.
 SimulationResult summarize(std::vector<AircraftOutcome> outcomes, std::vector<SeparationEvent> violations,
                            int index, std::uint64_t seed, std::int64_t steps, double end_t_s);
 

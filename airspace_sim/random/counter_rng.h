@@ -27,6 +27,7 @@ enum class RngPurpose : std::uint32_t {
   kTraining = 8,
   kWeightInit = 9,
   kSeedDerivation = 10,
+  kProceduralSector = 11,
 };
 
 class CounterRng final {

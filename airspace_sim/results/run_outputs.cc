@@ -30,12 +30,25 @@ const char* status_name(FlightStatus s) {
   return "?";
 }
 
+/// The schedule's callsign of aircraft `id`, empty if none was given.
+std::string callsign(const Scenario& s, AircraftId id) {
+  return id < s.traffic.schedule.size() ? s.traffic.schedule[id].callsign : std::string();
+}
+
 std::string header(const Sector& sector, const RunDescription& run) {
   const Scenario& s = sector.scenario();
   std::string h;
   h += "# ATC-DODA " + run.tool + ": scenario " + s.name + " (" + display_path(s.source) + ")\n";
-  h += fmt("# density %s (inter-arrival %.0f-%.0f s), %d aircraft per simulation\n", s.traffic.density.c_str(),
-           s.traffic.interarrival.min_s, s.traffic.interarrival.max_s, s.traffic.total_aircraft);
+  if (s.traffic.schedule.empty()) {
+    h += fmt("# density %s (inter-arrival %.0f-%.0f s), %d aircraft per simulation\n", s.traffic.density.c_str(),
+             s.traffic.interarrival.min_s, s.traffic.interarrival.max_s, s.traffic.total_aircraft);
+  } else {
+    h += fmt("# explicit schedule: %d aircraft per simulation, the same in every one\n", s.traffic.total_aircraft);
+  }
+  // Only a choice other than the paper's is recorded, so default outputs stay as they were.
+  if (s.separation.on_los == OnLos::kContinue) {
+    h += "# on LoS: continue (both aircraft fly on; each LoS episode is counted once, as BlueSky counts them)\n";
+  }
   h += "# policy " + run.policy + (run.policy_details.empty() ? "" : " (" + run.policy_details + ")") + "\n";
   h += "# surveillance " + run.surveillance + "\n";
   h += fmt("# simulations %d, seeds %llu..%llu\n", run.simulations,
@@ -170,11 +183,16 @@ std::string format_summary(const Sector& sector, const RunDescription& run, cons
   std::string t;
   const auto first = static_cast<unsigned long long>(run.first_seed);
   const auto last = static_cast<unsigned long long>(run.first_seed + static_cast<std::uint64_t>(run.simulations) - 1);
-  t += fmt("%s | %s | density %s (%.0f-%.0f s) | ", sc.name.c_str(), run.policy.c_str(), sc.traffic.density.c_str(),
-           sc.traffic.interarrival.min_s, sc.traffic.interarrival.max_s);
+  if (sc.traffic.schedule.empty()) {
+    t += fmt("%s | %s | density %s (%.0f-%.0f s) | ", sc.name.c_str(), run.policy.c_str(), sc.traffic.density.c_str(),
+             sc.traffic.interarrival.min_s, sc.traffic.interarrival.max_s);
+  } else {
+    t += fmt("%s | %s | schedule (%d aircraft) | ", sc.name.c_str(), run.policy.c_str(), sc.traffic.total_aircraft);
+  }
   t += run.simulations == 1 ? fmt("1 simulation, seed %llu\n", first)
                             : fmt("%d simulations, seeds %llu..%llu\n", run.simulations, first, last);
   if (!run.policy_details.empty()) t += "policy: " + run.policy_details + "\n";
+  if (sc.separation.on_los == OnLos::kContinue) t += "on LoS: continue (aircraft fly on; LoS events are episodes)\n";
   t += "surveillance: " + run.surveillance + "\n";
   t += fmt("  %-26s %8s %10s %8s %8s\n", "", "mean", "95% CI +-", "min", "max");
   const auto row = [&](const char* name, const MeanCi& m, const char* extra) {
@@ -196,15 +214,26 @@ std::string format_summary(const Sector& sector, const RunDescription& run, cons
 std::string format_violation_log(const Sector& sector, const RunDescription& run,
                                  std::span<const SimulationResult> results) {
   std::string log = "# Separation violation log\n" + header(sector, run);
-  log += "# sim time [s], sim, step, aircraft a, aircraft b, distance [nm], "
-         "lat a [deg], lon a [deg], lat b [deg], lon b [deg]\n";
+  const Scenario& sc = sector.scenario();
+  const bool episodes = sc.separation.on_los == OnLos::kContinue;
+  const bool callsigns = !sc.traffic.schedule.empty();
+  if (episodes) {
+    log += "# one line per LoS episode: its start, and the two aircraft at its closest approach\n";
+    log += "# start time [s], sim, step, aircraft a, aircraft b, closest distance [nm], "
+           "lat a [deg], lon a [deg], lat b [deg], lon b [deg]";
+  } else {
+    log += "# sim time [s], sim, step, aircraft a, aircraft b, distance [nm], "
+           "lat a [deg], lon a [deg], lat b [deg], lon b [deg]";
+  }
+  log += callsigns ? ", callsign a, callsign b\n" : "\n";
   for (const SimulationResult& r : results) {
     for (const SeparationEvent& e : r.violations) {
       const LatLon a = sector.projection().to_latlon(e.loss.position_a_m);
       const LatLon b = sector.projection().to_latlon(e.loss.position_b_m);
-      log += fmt("%.2f, %d, %lld, %u, %u, %.4f, %.6f, %.6f, %.6f, %.6f\n", e.t_s, r.index,
+      log += fmt("%.2f, %d, %lld, %u, %u, %.4f, %.6f, %.6f, %.6f, %.6f", e.t_s, r.index,
                  static_cast<long long>(e.step), e.loss.a, e.loss.b, units::m_to_nm(e.loss.dist_m), a.lat_deg,
                  a.lon_deg, b.lat_deg, b.lon_deg);
+      log += callsigns ? ", " + callsign(sc, e.loss.a) + ", " + callsign(sc, e.loss.b) + "\n" : "\n";
     }
   }
   return log;
@@ -217,7 +246,9 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
 
   std::string sims = h + "sim,seed,aircraft,score,lost_separation,los_events,speed_changes,holds_forced,"
                          "mean_flight_time_s,end_t_s,steps,reports_lost\n";
-  std::string aircraft = h + "sim,aircraft,route,spawn_t_s,end_t_s,outcome,speed_changes,holds_forced\n";
+  const bool callsigns = !sector.scenario().traffic.schedule.empty();
+  std::string aircraft = h + "sim,aircraft,route,spawn_t_s,end_t_s,outcome,speed_changes,holds_forced" +
+                         (callsigns ? ",callsign\n" : "\n");
   bool have_tracks = false;
   for (const SimulationResult& r : results) {
     sims += fmt("%d,%llu,%d,%d,%d,%d,%d,%d,%.2f,%.2f,%lld,%lld\n", r.index,
@@ -225,9 +256,10 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
                 r.speed_changes, r.holds_forced, r.mean_flight_time_s, r.end_t_s,
                 static_cast<long long>(r.steps), static_cast<long long>(r.reports_lost));
     for (const AircraftOutcome& o : r.outcomes) {
-      aircraft += fmt("%d,%u,%s,%.2f,%.2f,%s,%d,%d\n", r.index, o.id,
+      aircraft += fmt("%d,%u,%s,%.2f,%.2f,%s,%d,%d", r.index, o.id,
                       sector.routes().route(o.route).name.c_str(), o.spawn_t_s, o.end_t_s, status_name(o.status),
                       o.speed_changes, o.holds_forced);
+      aircraft += callsigns ? "," + callsign(sector.scenario(), o.id) + "\n" : "\n";
     }
     have_tracks = have_tracks || !r.tracks.empty();
   }
@@ -259,6 +291,8 @@ std::string write_run_outputs(const std::string& dir, const Sector& sector, cons
                    {"aircraft_per_simulation", sc.traffic.total_aircraft},
                    {"routes", sector.routes().size()},
                    {"crossings", sector.routes().crossing_count()}};
+  if (!sc.traffic.schedule.empty()) j["scenario"]["density"] = "schedule";
+  if (sc.separation.on_los == OnLos::kContinue) j["scenario"]["on_los"] = "continue";
   j["policy"] = {{"name", run.policy}, {"details", run.policy_details}};
   j["surveillance"] = run.surveillance;
   j["simulations"] = run.simulations;

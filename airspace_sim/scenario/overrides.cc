@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "airspace_sim/scenario/density.h"
+#include "airspace_sim/scenario/on_los.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/validate.h"
 
@@ -27,6 +28,21 @@ double parse_seconds(const std::string& text, const std::string& option) {
 
 Scenario apply_overrides(Scenario s, const ScenarioOverrides& o) {
   if (o.density && o.interarrival) fail("--density", "give either --density or --interarrival, not both");
+  if (!s.traffic.schedule.empty()) {
+    for (const auto& [given, option] : {std::pair{o.density.has_value(), "--density"},
+                                        std::pair{o.interarrival.has_value(), "--interarrival"},
+                                        std::pair{o.aircraft.has_value(), "--aircraft"}}) {
+      if (given) {
+        fail(option, std::string("does not apply: ") + s.source + " has an explicit schedule of " +
+                         std::to_string(s.traffic.schedule.size()) + " aircraft");
+      }
+    }
+  }
+  if (o.on_los) {
+    const auto v = on_los_from_name(*o.on_los);
+    if (!v) fail("--on-los", "unknown handling '" + *o.on_los + "' (known: remove, continue)");
+    s.separation.on_los = *v;
+  }
   if (o.density) {
     const auto preset = density_preset(*o.density);
     if (!preset) fail("--density", "unknown density '" + *o.density + "' (known: default, high, low)");
@@ -50,7 +66,7 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o) {
       d.field = o.interarrival ? "--interarrival" + part : "--density";
     } else if (d.field == "traffic.total_aircraft" && o.aircraft) {
       d.field = "--aircraft";
-    } else {
+    } else if (d.file.empty()) {
       d.file = s.source;
     }
   }

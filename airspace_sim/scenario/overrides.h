@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Command-line overrides of a scenario (density, inter-arrival, aircraft
-/// count), checked with the option's name in every message.
+/// count, LoS handling), checked with the option's name in every message.
+/// A scenario with an explicit schedule refuses the traffic ones.
 
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@ struct ScenarioOverrides {
   std::optional<std::string> density;       // preset name
   std::optional<std::string> interarrival;  // "MIN:MAX" seconds
   std::optional<int> aircraft;              // total aircraft per simulation
+  std::optional<std::string> on_los = {};   // "remove" | "continue" (separation.on_los)
 };
 
 /// `scenario` with the overrides applied and checked. Throws ScenarioError

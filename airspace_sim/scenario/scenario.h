@@ -35,10 +35,24 @@ struct InterArrival {
   double max_s = 360.0;
 };
 
+/// One aircraft of an explicit schedule, as its file gives it.
+struct ScheduledFlight {
+  double t_s = 0.0;               // creation time
+  std::string route;              // a route's name
+  std::string callsign;           // empty: none given
+  std::optional<double> cas_kts;  // default: aircraft.initial_cas_kts
+  std::string file;               // where it was written (CSV or .scn), for messages;
+  int line = 0;                   // empty and 0 for an entry of the YAML itself
+};
+
 struct TrafficSpec {
   int total_aircraft = 30;
   std::string density = "default";  // name of the preset or "custom"
   InterArrival interarrival;
+  /// Explicit traffic, in time order: when not empty, these aircraft and no
+  /// others fly (density, interarrival and total_aircraft do not apply;
+  /// total_aircraft is set to the schedule's size).
+  std::vector<ScheduledFlight> schedule;
 };
 
 struct TimingSpec {
@@ -46,10 +60,17 @@ struct TimingSpec {
   double integration_step_s = 1.0;    // at most 1 s
 };
 
+/// What a loss of separation does to the two aircraft.
+enum class OnLos {
+  kRemove,    // both end there (the paper's protocol)
+  kContinue,  // both fly on; each episode is counted once, with its closest approach (BlueSky's count)
+};
+
 struct SeparationSpec {
   double los_nm = 3.0;        // loss of separation below this horizontal distance
   double exit_nm = 5.0;       // an aircraft this close to its exit has exited
   double lookahead_s = 300.0; // state-based conflict prediction horizon
+  OnLos on_los = OnLos::kRemove;
 };
 
 struct Scenario {
@@ -62,6 +83,9 @@ struct Scenario {
   TrafficSpec traffic;
   TimingSpec timing;
   SeparationSpec separation;
+  /// What the reader of a foreign format (BlueSky .scn) made of it and what
+  /// it dropped, for the programs to tell the user; not part of the model.
+  std::vector<std::string> import_notes;
 };
 
 }  // namespace atc

@@ -13,10 +13,14 @@
 
 #include "airspace_sim/scenario/bluesky_scn.h"
 #include "airspace_sim/scenario/density.h"
+#include "airspace_sim/scenario/on_los.h"
+#include "airspace_sim/scenario/procedural.h"
 #include "airspace_sim/scenario/scenario_error.h"
+#include "airspace_sim/scenario/schedule_csv.h"
 #include "airspace_sim/scenario/synthetic.h"
 #include "airspace_sim/scenario/validate.h"
 #include "airspace_sim/scenario/yaml_reader.h"
+#include "airspace_sim/util/data_dir.h"
 
 namespace atc {
 namespace {
@@ -32,6 +36,42 @@ void read_point(YamlReader& r, const YAML::Node& map, const std::string& field, 
   if (!r.expect_map(n, path, {"lat_deg", "lon_deg"})) return;
   r.read(n, path, "lat_deg", out.lat_deg, true);
   r.read(n, path, "lon_deg", out.lon_deg, true);
+}
+
+/// traffic.schedule: a list of {t_s, route, callsign, cas_kts}, or the name
+/// of a CSV file (schedule_csv.h) relative to the scenario file.
+void read_schedule(YamlReader& r, const YAML::Node& traffic, Scenario& s) {
+  const YAML::Node n = traffic["schedule"];
+  if (n.IsScalar()) {
+    namespace fs = std::filesystem;
+    fs::path csv(n.Scalar());
+    if (csv.is_relative()) csv = fs::path(r.source()).parent_path() / csv;
+    try {
+      s.traffic.schedule = load_schedule_csv(csv.string());
+    } catch (const ScenarioError& e) {
+      for (const Diagnostic& d : e.diagnostics()) r.diagnostics().push_back(d);
+    }
+    return;
+  }
+  if (!n.IsSequence() || n.size() == 0) {
+    r.error(n, "traffic.schedule", "expected a list of {t_s: ..., route: ...} or the name of a CSV file");
+    return;
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string field = "traffic.schedule[" + std::to_string(i) + "]";
+    ScheduledFlight f;
+    if (r.expect_map(n[i], field, {"t_s", "route", "callsign", "cas_kts"})) {
+      r.read(n[i], field, "t_s", f.t_s, true);
+      r.read(n[i], field, "route", f.route, true);
+      r.read(n[i], field, "callsign", f.callsign);
+      if (n[i]["cas_kts"]) {
+        double cas = 0.0;
+        r.read(n[i], field, "cas_kts", cas);
+        f.cas_kts = cas;
+      }
+    }
+    s.traffic.schedule.push_back(std::move(f));
+  }
 }
 
 Scenario from_yaml(const YAML::Node& root, YamlReader& r) {
@@ -77,7 +117,14 @@ Scenario from_yaml(const YAML::Node& root, YamlReader& r) {
     r.read(a, "aircraft", "accel_mps2", s.aircraft.accel_mps2);
   }
   if (const YAML::Node t = root["traffic"];
-      t && r.expect_map(t, "traffic", {"total_aircraft", "density", "interarrival"})) {
+      t && r.expect_map(t, "traffic", {"total_aircraft", "density", "interarrival", "schedule"})) {
+    if (t["schedule"]) {
+      read_schedule(r, t, s);
+      // A schedule says which aircraft fly: nothing else may.
+      for (const char* key : {"total_aircraft", "density", "interarrival"}) {
+        if (t[key]) r.error(t[key], std::string("traffic.") + key, "does not apply with traffic.schedule: give one or the other");
+      }
+    }
     r.read(t, "traffic", "total_aircraft", s.traffic.total_aircraft);
     r.read(t, "traffic", "density", s.traffic.density);
     const YAML::Node ia = t["interarrival"];
@@ -96,16 +143,26 @@ Scenario from_yaml(const YAML::Node& root, YamlReader& r) {
               "unknown density '" + s.traffic.density + "' (known: default, high, low, custom)");
     }
   }
+  if (!s.traffic.schedule.empty()) s.traffic.total_aircraft = static_cast<int>(s.traffic.schedule.size());
   if (const YAML::Node tm = root["timing"];
       tm && r.expect_map(tm, "timing", {"decision_interval_s", "integration_step_s"})) {
     r.read(tm, "timing", "decision_interval_s", s.timing.decision_interval_s);
     r.read(tm, "timing", "integration_step_s", s.timing.integration_step_s);
   }
   if (const YAML::Node sp = root["separation"];
-      sp && r.expect_map(sp, "separation", {"los_nm", "exit_nm", "lookahead_s"})) {
+      sp && r.expect_map(sp, "separation", {"los_nm", "exit_nm", "lookahead_s", "on_los"})) {
     r.read(sp, "separation", "los_nm", s.separation.los_nm);
     r.read(sp, "separation", "exit_nm", s.separation.exit_nm);
     r.read(sp, "separation", "lookahead_s", s.separation.lookahead_s);
+    std::string on_los;
+    r.read(sp, "separation", "on_los", on_los);
+    if (sp["on_los"]) {
+      if (const auto v = on_los_from_name(on_los)) {
+        s.separation.on_los = *v;
+      } else {
+        r.error(sp["on_los"], "separation.on_los", "unknown handling '" + on_los + "' (known: remove, continue)");
+      }
+    }
   }
   return s;
 }
@@ -131,8 +188,10 @@ Scenario parse_scenario_yaml(std::string_view text, const std::string& source) {
   Scenario s = from_yaml(root, reader);
   if (reader.diagnostics().empty()) {
     for (Diagnostic d : check_scenario(s)) {
-      d.file = source;
-      reader.attach_location(d);
+      if (d.file.empty()) {  // a schedule's CSV file names its own lines
+        d.file = source;
+        reader.attach_location(d);
+      }
       reader.diagnostics().push_back(d);
     }
   }
@@ -150,7 +209,7 @@ Scenario load_scenario_file(const std::string& path) {
 }
 
 std::string scenario_directory() {
-  return std::string(ATC_SOURCE_DIR) + "/airspace_sim/scenarios";
+  return data_path(DataItem::kScenarios);
 }
 
 Scenario load_scenario(const std::string& name_or_path) {
@@ -165,6 +224,22 @@ Scenario load_scenario(const std::string& name_or_path) {
       throw ScenarioError({{"", 0, 0, "case", "expected steady:N or steady:N:LEN_NM, got '" + name_or_path + "'"}});
     }
     return steady_traffic_scenario(static_cast<int>(n), length_nm);
+  }
+  if (key.rfind("procedural:", 0) == 0) {
+    // procedural:I (generator seed 1) or procedural:S:I, see procedural.h.
+    const auto number = [&](const char* p, char** end) { return std::strtoull(p, end, 10); };
+    char* end = nullptr;
+    const char* p = key.c_str() + 11;
+    std::uint64_t seed = 1, index = number(p, &end);
+    if (*end == ':' && end != p) {
+      seed = index;
+      p = end + 1;
+      index = number(p, &end);
+    }
+    if (*end != '\0' || end == p || !std::isdigit(static_cast<unsigned char>(*p))) {
+      throw ScenarioError({{"", 0, 0, "case", "expected procedural:I or procedural:SEED:I, got '" + name_or_path + "'"}});
+    }
+    return procedural_sector(seed, index, evaluation_signatures());
   }
   if (key.size() == 1 && key[0] >= 'a' && key[0] <= 'z') key = "case_" + key;
   const fs::path shipped = fs::path(scenario_directory()) / (key + ".yaml");

@@ -1,8 +1,11 @@
 #include "airspace_sim/scenario/validate.h"
 
+#include <cctype>
 #include <cmath>
+#include <map>
 #include <string>
 
+#include "airspace_sim/geo/isa.h"
 #include "airspace_sim/geo/local_projection.h"
 #include "airspace_sim/geo/units.h"
 
@@ -30,6 +33,76 @@ class Checker {
 void check_point(Checker& c, const LatLon& p, const std::string& field) {
   c.finite_in(p.lat_deg, -89.0, 89.0, field + ".lat_deg", "degrees");
   c.finite_in(p.lon_deg, -180.0, 180.0, field + ".lon_deg", "degrees");
+}
+
+/// The explicit schedule: known routes, time order, speeds in the envelope,
+/// distinct callsigns, and no aircraft created within the LoS radius of the
+/// previous one on its route. An entry read from a CSV or .scn file is
+/// reported at its own file and line.
+void check_schedule(Checker& c, const Scenario& s) {
+  const std::vector<ScheduledFlight>& schedule = s.traffic.schedule;
+  std::map<std::string, int> route_index;
+  std::string known_routes;
+  for (std::size_t r = 0; r < s.routes.size(); ++r) {
+    route_index.emplace(s.routes[r].name, static_cast<int>(r));
+    known_routes += (known_routes.empty() ? "" : ", ") + s.routes[r].name;
+  }
+  const double altitude_m = units::ft_to_m(s.aircraft.altitude_ft);
+  const bool altitude_ok = std::isfinite(altitude_m) && altitude_m >= 0.0 && altitude_m <= 20000.0;
+  struct Previous {
+    std::size_t index;
+    double t_s;
+    double tas_mps;
+  };
+  std::map<int, Previous> previous_on_route;
+  std::map<std::string, std::size_t> callsigns;
+  const auto name_of = [&](std::size_t i) {
+    return schedule[i].callsign.empty() ? "aircraft " + std::to_string(i) : schedule[i].callsign;
+  };
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    const ScheduledFlight& f = schedule[i];
+    const auto problem = [&](const std::string& key, const std::string& message) {
+      const std::string field = f.file.empty() ? "traffic.schedule[" + std::to_string(i) + "]." + key : key;
+      c.out.push_back(Diagnostic{f.file, f.line, 0, field, name_of(i) + ": " + message});
+    };
+    if (!std::isfinite(f.t_s) || f.t_s < 0.0 || f.t_s > 30.0 * 86400.0) {
+      problem("t_s", "must be between 0 and 2592000 s (30 days), got " + Checker::fmt(f.t_s));
+    } else if (i > 0 && f.t_s < schedule[i - 1].t_s) {
+      problem("t_s", Checker::fmt(f.t_s) + " s is earlier than the previous aircraft's (" +
+                         Checker::fmt(schedule[i - 1].t_s) + " s): the schedule must be in time order");
+    }
+    if (!f.callsign.empty()) {
+      bool plain = f.callsign.size() <= 16;
+      for (unsigned char ch : f.callsign) plain = plain && (std::isalnum(ch) || ch == '_' || ch == '-');
+      if (!plain) problem("callsign", "a callsign is 1-16 letters, digits, '_' or '-' (as BlueSky takes it)");
+      if (const auto [it, fresh] = callsigns.emplace(f.callsign, i); !fresh) {
+        problem("callsign", "callsign given twice (also aircraft " + std::to_string(it->second) + ")");
+      }
+    }
+    const double cas_kts = f.cas_kts.value_or(s.aircraft.initial_cas_kts);
+    if (f.cas_kts && !(cas_kts >= s.aircraft.min_cas_kts && cas_kts <= s.aircraft.max_cas_kts)) {
+      problem("cas_kts", "must lie within [min_cas_kts, max_cas_kts] = [" + Checker::fmt(s.aircraft.min_cas_kts) +
+                             ", " + Checker::fmt(s.aircraft.max_cas_kts) + "] kt, got " + Checker::fmt(cas_kts));
+    }
+    const auto route = route_index.find(f.route);
+    if (route == route_index.end()) {
+      problem("route", "unknown route '" + f.route + "' (known: " + known_routes + ")");
+      continue;
+    }
+    // Out of order or out of range is reported above; the spacing needs both fixed.
+    if (!altitude_ok || !std::isfinite(f.t_s) || f.t_s < 0.0 || (i > 0 && f.t_s < schedule[i - 1].t_s)) continue;
+    const double tas_mps = isa::cas_to_tas(units::kts_to_mps(cas_kts), altitude_m);
+    if (const auto p = previous_on_route.find(route->second); p != previous_on_route.end()) {
+      // The previous aircraft has flown this far from the route's start when this one is created.
+      const double gap_nm = units::m_to_nm((f.t_s - p->second.t_s) * p->second.tas_mps);
+      if (gap_nm < s.separation.los_nm) {
+        problem("t_s", "created " + Checker::fmt(gap_nm) + " nm behind " + name_of(p->second.index) + " (t_s " +
+                           Checker::fmt(p->second.t_s) + ") on route " + f.route +
+                           ", closer than the separation minimum (" + Checker::fmt(s.separation.los_nm) + " nm)");
+      }
+    }
+    previous_on_route[route->second] = {i, f.t_s, tas_mps};
+  }
 }
 
 }  // namespace
@@ -76,7 +149,12 @@ std::vector<Diagnostic> check_scenario(const Scenario& s) {
   const TrafficSpec& t = s.traffic;
   c.require(t.total_aircraft >= 1 && t.total_aircraft <= 100000, "traffic.total_aircraft",
             "must be between 1 and 100000, got " + std::to_string(t.total_aircraft));
-  c.require(t.total_aircraft >= static_cast<int>(s.routes.size()) || s.routes.empty(),
+  if (!t.schedule.empty()) {
+    c.require(t.total_aircraft == static_cast<int>(t.schedule.size()), "traffic.total_aircraft",
+              "does not apply with traffic.schedule (" + std::to_string(t.schedule.size()) + " aircraft)");
+    check_schedule(c, s);
+  }
+  c.require(!t.schedule.empty() || t.total_aircraft >= static_cast<int>(s.routes.size()) || s.routes.empty(),
             "traffic.total_aircraft", "must be at least the number of routes (" +
                 std::to_string(s.routes.size()) + "): every route starts with one aircraft");
   c.finite_in(t.interarrival.min_s, 1.0, 86400.0, "traffic.interarrival.min_s", "s");

@@ -13,7 +13,8 @@ using AircraftId = std::uint32_t;
 enum class FlightStatus : std::uint8_t {
   kActive = 0,
   kExited = 1,          // reached its exit without losing separation
-  kLostSeparation = 2,  // came within the LoS radius of another aircraft
+  kLostSeparation = 2,  // came within the LoS radius of another aircraft (ended there, or
+                        // under LoS handling continue, at its exit)
 };
 
 struct AircraftState {
@@ -27,6 +28,7 @@ struct AircraftState {
   FlightStatus status = FlightStatus::kActive;
   int speed_changes = 0;        // applied advisories other than hold
   int holds_forced = 0;         // steps held because no valid advisory arrived
+  bool lost_separation = false; // has been in a loss of separation (it ends there unless LoS handling is continue)
 };
 
 }  // namespace atc

@@ -3,11 +3,40 @@
 #include <algorithm>
 #include <cmath>
 
+#include <stdexcept>
+#include <string>
+
+#include "airspace_sim/geo/isa.h"
+#include "airspace_sim/geo/units.h"
 #include "airspace_sim/random/counter_rng.h"
 
 namespace atc {
 
+namespace {
+
+std::vector<SpawnEvent> explicit_schedule(const Scenario& scenario) {
+  const double dt = scenario.timing.integration_step_s;
+  const double altitude_m = units::ft_to_m(scenario.aircraft.altitude_ft);
+  std::vector<SpawnEvent> events;
+  events.reserve(scenario.traffic.schedule.size());
+  for (const ScheduledFlight& f : scenario.traffic.schedule) {
+    const auto route = std::find_if(scenario.routes.begin(), scenario.routes.end(),
+                                    [&](const RouteSpec& r) { return r.name == f.route; });
+    if (route == scenario.routes.end()) {
+      throw std::invalid_argument("make_spawn_schedule: unknown route '" + f.route + "' (the scenario was not checked)");
+    }
+    SpawnEvent e{std::round(f.t_s / dt) * dt, static_cast<int>(route - scenario.routes.begin()),
+                 static_cast<AircraftId>(events.size())};
+    if (f.cas_kts) e.initial_tas_mps = isa::cas_to_tas(units::kts_to_mps(*f.cas_kts), altitude_m);
+    events.push_back(e);
+  }
+  return events;
+}
+
+}  // namespace
+
 std::vector<SpawnEvent> make_spawn_schedule(const Scenario& scenario, std::uint64_t seed) {
+  if (!scenario.traffic.schedule.empty()) return explicit_schedule(scenario);
   const int routes = static_cast<int>(scenario.routes.size());
   const int total = scenario.traffic.total_aircraft;
   const InterArrival ia = scenario.traffic.interarrival;

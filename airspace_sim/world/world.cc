@@ -79,11 +79,55 @@ void World::spawn_due(StepEvents& events) {
     AircraftState a;
     a.id = e.id;
     a.route = e.route;
-    a.tas_mps = perf.initial_tas_mps;
-    a.target_tas_mps = perf.initial_tas_mps;
+    a.tas_mps = e.initial_tas_mps.value_or(perf.initial_tas_mps);
+    a.target_tas_mps = a.tas_mps;
     a.spawn_t_s = t_s_;
     active_.push_back(a);  // ids are given in spawn order, so active_ stays sorted
     events.spawned.push_back(a.id);
+  }
+}
+
+void World::remove_at_los(std::span<const SeparationLoss> losses, StepEvents& events) {
+  for (const SeparationLoss& loss : losses) {
+    events.separation_losses.push_back({step_, t_s_, loss});
+    for (AircraftId id : {loss.a, loss.b}) {
+      AircraftState* a = find_mutable(id);
+      if (a->status == FlightStatus::kActive) {
+        a->status = FlightStatus::kLostSeparation;
+        a->lost_separation = true;
+        a->end_t_s = t_s_;
+        events.lost.push_back(id);
+      }
+    }
+  }
+}
+
+void World::track_los_episodes(std::span<const SeparationLoss> losses) {
+  for (const SeparationLoss& loss : losses) {
+    const auto [it, fresh] = open_losses_.try_emplace({loss.a, loss.b}, SeparationEvent{step_, t_s_, loss});
+    if (!fresh && loss.dist_m < it->second.loss.dist_m) it->second.loss = loss;  // keeps the start
+    find_mutable(loss.a)->lost_separation = true;
+    find_mutable(loss.b)->lost_separation = true;
+  }
+}
+
+void World::close_los_episodes(std::span<const SeparationLoss> losses, StepEvents& events) {
+  // An episode ends when its pair is no longer in LoS, or when one of the two
+  // has exited (in this integration step). `losses` is sorted by pair.
+  for (auto it = open_losses_.begin(); it != open_losses_.end();) {
+    const auto [a, b] = it->first;
+    const bool still = std::binary_search(losses.begin(), losses.end(), SeparationLoss{a, b, 0.0, {}, {}},
+                                          [](const SeparationLoss& x, const SeparationLoss& y) {
+                                            return x.a != y.a ? x.a < y.a : x.b < y.b;
+                                          });
+    const bool both_flying = find_active(a)->status == FlightStatus::kActive &&
+                             find_active(b)->status == FlightStatus::kActive;
+    if (still && both_flying) {
+      ++it;
+      continue;
+    }
+    events.separation_losses.push_back(it->second);
+    it = open_losses_.erase(it);
   }
 }
 
@@ -102,25 +146,22 @@ StepEvents World::advance() {
     for (const AircraftState& a : active_) {
       positions.push_back({a.id, s.routes().route(a.route).position_at(a.along_track_m)});
     }
-    for (const SeparationLoss& loss : find_separation_losses(positions, s.los_radius_m())) {
-      events.separation_losses.push_back({step_, t_s_, loss});
-      for (AircraftId id : {loss.a, loss.b}) {
-        AircraftState* a = find_mutable(id);
-        if (a->status == FlightStatus::kActive) {
-          a->status = FlightStatus::kLostSeparation;
-          a->end_t_s = t_s_;
-          events.lost.push_back(id);
-        }
-      }
+    const std::vector<SeparationLoss> losses = find_separation_losses(positions, s.los_radius_m());
+    const bool keep_flying = s.scenario().separation.on_los == OnLos::kContinue;
+    if (keep_flying) {
+      track_los_episodes(losses);
+    } else {
+      remove_at_los(losses, events);
     }
     for (AircraftState& a : active_) {
       if (a.status == FlightStatus::kActive &&
           s.routes().route(a.route).length_m - a.along_track_m <= s.exit_radius_m()) {
-        a.status = FlightStatus::kExited;
+        a.status = a.lost_separation ? FlightStatus::kLostSeparation : FlightStatus::kExited;
         a.end_t_s = t_s_;
-        events.exited.push_back(a.id);
+        (a.lost_separation ? events.lost : events.exited).push_back(a.id);
       }
     }
+    if (keep_flying) close_los_episodes(losses, events);
     // Move terminal aircraft out, keeping both lists ordered.
     auto ended = std::stable_partition(active_.begin(), active_.end(), [](const AircraftState& a) {
       return a.status == FlightStatus::kActive;

@@ -11,10 +11,16 @@
 ///   }
 ///
 /// Within an integration step: move every aircraft, advance the clock, spawn
-/// the aircraft due, detect losses of separation (both aircraft end), then
-/// exits (within the exit radius of the route's end).
+/// the aircraft due, detect losses of separation, then exits (within the exit
+/// radius of the route's end). What a loss of separation does is the
+/// scenario's separation.on_los: under `remove` both aircraft end there and
+/// the event is reported at once; under `continue` both fly on, and the pair's
+/// episode is reported once, when it ends (the pair is separated again or one
+/// of them exits), with its start time and its closest approach; an aircraft
+/// that had one ends at its exit as kLostSeparation.
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <span>
 #include <vector>
@@ -28,7 +34,8 @@
 
 namespace atc {
 
-/// A loss of separation with the time it was detected.
+/// A loss of separation with the time it was detected (under LoS handling
+/// continue: the episode's start, and `loss` at its closest approach).
 struct SeparationEvent {
   std::int64_t step = 0;  // decision step during which it happened
   double t_s = 0.0;
@@ -39,8 +46,8 @@ struct SeparationEvent {
 struct StepEvents {
   std::vector<AircraftId> spawned;
   std::vector<AircraftId> exited;
-  std::vector<AircraftId> lost;  // ended by a loss of separation
-  std::vector<SeparationEvent> separation_losses;
+  std::vector<AircraftId> lost;  // ended with a loss of separation on record (kLostSeparation)
+  std::vector<SeparationEvent> separation_losses;  // reported in this interval (see above)
 };
 
 class World final {
@@ -85,6 +92,9 @@ class World final {
  private:
   AircraftState* find_mutable(AircraftId id);
   void spawn_due(StepEvents& events);
+  void remove_at_los(std::span<const SeparationLoss> losses, StepEvents& events);
+  void track_los_episodes(std::span<const SeparationLoss> losses);
+  void close_los_episodes(std::span<const SeparationLoss> losses, StepEvents& events);
 
   std::shared_ptr<const Sector> sector_;
   std::vector<SpawnEvent> schedule_;
@@ -94,6 +104,9 @@ class World final {
   double t_s_ = 0.0;
   std::vector<AircraftState> active_;
   std::vector<AircraftState> ended_;
+  /// LoS handling continue: the episodes under way, by pair (a < b), each
+  /// with its start and its closest approach so far.
+  std::map<std::pair<AircraftId, AircraftId>, SeparationEvent> open_losses_;
 };
 
 }  // namespace atc

@@ -7,14 +7,22 @@
 #   lan_supervisor [supervisor options...]        # on host 1, foreground
 #   lan_stop                                       # always (trap)
 # After lan_start: LAN_PROFILE[K], LAUNCHER_PID[K], LAN_ADDR[K], LAN_DIR.
+# LAN_KEYSTORE=DIR (deploy/security/make_keystore.sh --hosts h1,h2,...) runs
+# launchers and supervisor with --secure DIR; without it they run --insecure.
 
 LAN_SRC=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 LAN_SCRIPT=$LAN_SRC/deploy/lan/netns_lan.sh
 LAN_BUILD=${LAN_BUILD:-$LAN_SRC/build}
+# The programs: this build's, or installed ones (LAN_BIN=/usr/bin).
+LAN_LAUNCHER_BIN=${LAN_BIN:+$LAN_BIN/atc_launcher}
+LAN_LAUNCHER_BIN=${LAN_LAUNCHER_BIN:-$LAN_BUILD/supervisor/atc_launcher}
+LAN_SUPERVISOR_BIN=${LAN_BIN:+$LAN_BIN/supervisor}
+LAN_SUPERVISOR_BIN=${LAN_SUPERVISOR_BIN:-$LAN_BUILD/supervisor/supervisor}
 declare -a LAUNCHER_PID LAN_PROFILE LAN_ADDR
 LAN_TAG="" LAN_DS_PID="" LAN_UP=0
 
 lan_log() { echo "lan: $*" >&2; }
+lan_security() { LAN_SECURITY=(--insecure); [ -n "${LAN_KEYSTORE:-}" ] && LAN_SECURITY=(--secure "$LAN_KEYSTORE"); }
 
 lan_start() {
   LAN_TAG=$1; local n=$2 octet=$3 discovery=$4; LAN_DOMAIN=$5; LAN_DIR=$6
@@ -43,8 +51,9 @@ lan_start() {
     python3 "$LAN_SRC/deploy/qos/make_profile.py" --name "lan-h$k" --surveillance "${LAN_SURVEILLANCE:-clean}" \
       --transport lan --interface "${LAN_ADDR[$k]}" --discovery "$disc" --out "${LAN_PROFILE[$k]}" || return 2
   done
+  lan_security
   for k in $(seq 1 "$n"); do
-    bash "$LAN_SCRIPT" exec --tag "$LAN_TAG" --host "$k" -- "$LAN_BUILD/supervisor/atc_launcher" --host "h$k" \
+    bash "$LAN_SCRIPT" exec --tag "$LAN_TAG" --host "$k" -- "$LAN_LAUNCHER_BIN" --host "h$k" "${LAN_SECURITY[@]}" \
       --capacity "${LAN_CAPACITY:-40}" --domain "$LAN_DOMAIN" --qos "${LAN_PROFILE[$k]}" \
       --log-dir "$LAN_DIR/hosts/h$k" >"$LAN_DIR/launcher_h$k.log" 2>&1 &
     LAUNCHER_PID[$k]=$!
@@ -54,8 +63,8 @@ lan_start() {
 
 # Runs the supervisor inside host 1's namespace, with host 1's profile.
 lan_supervisor() {
-  bash "$LAN_SCRIPT" exec --tag "$LAN_TAG" --host 1 -- "$LAN_BUILD/supervisor/supervisor" --domain "$LAN_DOMAIN" \
-    --qos "${LAN_PROFILE[1]}" --hosts "$LAN_HOSTS" "$@"
+  bash "$LAN_SCRIPT" exec --tag "$LAN_TAG" --host 1 -- "$LAN_SUPERVISOR_BIN" --domain "$LAN_DOMAIN" \
+    --qos "${LAN_PROFILE[1]}" --hosts "$LAN_HOSTS" "${LAN_SECURITY[@]}" "$@"
 }
 
 # Host K's launcher is down (killed or stopped) or up.

@@ -10,13 +10,15 @@
 #
 # Options (before --): --hosts N (default 3), --discovery multicast|peers|server
 # (default peers), --loss P (percent on every host), --domain D (default 7),
-# --tag TAG, --subnet-third-octet X, --out DIR (required). After --: supervisor
-# options (scenario, policy, --sims, --seed, ...).
+# --tag TAG, --subnet-third-octet X, --out DIR (required), --secure KEYSTORE
+# (default: a new keystore in OUT/lan/keystore for these hosts and aircraft
+# 0..--aircraft-slots-1, default 100), --insecure (no DDS-Security). After --:
+# supervisor options (scenario, policy, --sims, --seed, ...).
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
 source "$HERE/lan_lib.sh"
-usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
-hosts=3 discovery=peers loss=0 domain=7 tag=s$RANDOM octet=$((RANDOM % 200 + 20)) out=""
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
+hosts=3 discovery=peers loss=0 domain=7 tag=s$RANDOM octet=$((RANDOM % 200 + 20)) out="" keystore="" insecure=0 slots=100
 while [ $# -gt 0 ]; do
   case $1 in
     --hosts) hosts=$2; shift 2 ;;
@@ -26,6 +28,9 @@ while [ $# -gt 0 ]; do
     --tag) tag=$2; shift 2 ;;
     --subnet-third-octet) octet=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
+    --secure) keystore=$2; shift 2 ;;
+    --insecure) insecure=1; shift ;;
+    --aircraft-slots) slots=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     --) shift; break ;;
     *) echo "simulate_on_lan.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -38,6 +43,14 @@ mkdir -p "$out"
 out=$(cd "$out" && pwd)
 trap lan_stop EXIT
 trap 'exit 130' INT TERM
+if [ "$insecure" -eq 0 ]; then
+  if [ -z "$keystore" ]; then
+    keystore=$out/lan/keystore
+    bash "$HERE/../security/make_keystore.sh" --out "$keystore" --force --aircraft "$slots" \
+      --hosts "$(seq -s, -f 'h%g' 1 "$hosts")" >&2 || exit 2
+  fi
+  export LAN_KEYSTORE=$keystore
+fi
 lan_start "$tag" "$hosts" "$octet" "$discovery" "$domain" "$out/lan" || exit 2
 if [ "$loss" != 0 ]; then
   for k in $(seq 1 "$hosts"); do bash "$LAN_SCRIPT" loss --tag "$tag" --host "$k" --percent "$loss" || exit 2; done

@@ -17,9 +17,11 @@
          answer, and agents never discover one another: discovery grows as N,
          not N^2 (with 245 peers a 100-agent run was still short of step 82
          after 2 minutes at load average 110; with two, 30 s).
-         With the port gains below a domain owns 500 ports (7400 + 500 d ...),
-         room for 245 participants without touching the next domain's ports;
-         domain ids are therefore limited to 0..115. -->
+         The ports are the RTPS standard ones (7400 + 250 d ...): room for
+         120 participants a host, and a third-party DDS tool hears the run
+         with its defaults. A run with more participants on one host takes
+         domain gain 500 (245 participants), chosen by the supervisor
+         (idl/wire/port_mapping.h); domain ids are limited to 0..115. -->
     <transport_descriptors>
       <transport_descriptor>
         <transport_id>atc_loopback</transport_id>
@@ -53,7 +55,7 @@
         </builtin>
         <port>
           <portBase>7400</portBase>
-          <domainIDGain>500</domainIDGain>
+          <domainIDGain>250</domainIDGain>
           <participantIDGain>2</participantIDGain>
         </port>
         <defaultUnicastLocatorList>

@@ -36,9 +36,13 @@ SURVEILLANCE = {
 # Fast DDS's default GUID prefix of discovery server 0 (fast-discovery-server -i 0).
 SERVER0_PREFIX = "44.53.00.5f.45.50.52.4f.53.49.4d.41"
 
+# The RTPS standard port mapping, what every DDS implementation uses by
+# default. The processes set it again in code (idl/wire/port_mapping.h),
+# and take domain gain 500 instead when a run has more than 120
+# participants on one host.
 PORTS = """        <port>
           <portBase>7400</portBase>
-          <domainIDGain>500</domainIDGain>
+          <domainIDGain>250</domainIDGain>
           <participantIDGain>2</participantIDGain>
         </port>"""
 
@@ -46,7 +50,8 @@ PORTS = """        <port>
 # taken to the next id's ports, and create it without any port (found by
 # no one) when the tries run out. The processes choose their ids instead
 # (idl/wire/node.h): the supervisor 0, airspace_sim 1, an agent the first id
-# from its aircraft id whose ports are free, inside the domain's 2..244.
+# from its aircraft id whose ports are free, inside the domain's 2..119
+# (2..244 with the wide mapping).
 MUTATIONS = """          <mutation_tries>0</mutation_tries>"""
 
 LEASE = """            <!-- A vanished participant is dropped after 10 s. With 4 s,
@@ -114,9 +119,11 @@ def loopback():
          answer, and agents never discover one another: discovery grows as N,
          not N^2 (with 245 peers a 100-agent run was still short of step 82
          after 2 minutes at load average 110; with two, 30 s).
-         With the port gains below a domain owns 500 ports (7400 + 500 d ...),
-         room for 245 participants without touching the next domain's ports;
-         domain ids are therefore limited to 0..115."""
+         The ports are the RTPS standard ones (7400 + 250 d ...): room for
+         120 participants a host, and a third-party DDS tool hears the run
+         with its defaults. A run with more participants on one host takes
+         domain gain 500 (245 participants), chosen by the supervisor
+         (idl/wire/port_mapping.h); domain ids are limited to 0..115."""
     return participant("atc_loopback", "127.0.0.1", 2, "", lists, comment), "every packet stays on this host"
 
 

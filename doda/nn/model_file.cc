@@ -9,6 +9,7 @@
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/mapped_file.h"
 #include "doda/nn/binary_io.h"
+#include "airspace_sim/util/data_dir.h"
 
 namespace atc::nn {
 namespace {
@@ -153,6 +154,6 @@ std::string model_id(const std::string& path) {
 
 std::string model_id(const Model& model) { return hex8(model.checksum); }
 
-std::string default_model_path() { return std::string(ATC_SOURCE_DIR) + "/doda/models/d2mav_a_case_a.model"; }
+std::string default_model_path() { return data_path(DataItem::kModels) + "/d2mav_a_case_a.model"; }
 
 }  // namespace atc::nn

@@ -12,10 +12,14 @@ namespace {
 /// defaults; larger settings still fit) the no-packing kernel beats Eigen's GEMM.
 constexpr Eigen::Index kSmallBatch = 64;
 
+/// max(v, leak * v) is v > 0 ? v : leak * v bit for bit for 0 < leak < 1
+/// (the product never rounds past v, and -0 and NaN map alike), but
+/// vectorises without AVX-512's masks: the branch was a scalar loop with
+/// unpredictable jumps on v3 and below.
 template <typename S>
 void leaky_relu(const Matrix<S>& a, Matrix<S>& h) {
-  const S leak = static_cast<S>(kLeak);
-  h = a.unaryExpr([leak](S v) { return v > S(0) ? v : leak * v; });
+  static_assert(kLeak > 0.0 && kLeak < 1.0);
+  h = a.cwiseMax(a * static_cast<S>(kLeak));
 }
 
 /// g := g .* lrelu'(a)

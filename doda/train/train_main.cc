@@ -7,18 +7,24 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
+#include "airspace_sim/cli/data_dir_option.h"
 #include "airspace_sim/cli/options.h"
 #include "airspace_sim/scenario/scenario_error.h"
+#include "airspace_sim/util/data_dir.h"
 #include "airspace_sim/util/stop_signal.h"
 #include "doda/nn/model_file.h"
 #include "doda/train/trainer.h"
 
 namespace {
 
+// The checkout's revision when run from its build directory; an installed
+// program has no checkout to ask.
 std::string git_revision() {
-  const std::string cmd = std::string("git -C '") + ATC_SOURCE_DIR +
-                          "' describe --always --dirty --abbrev=12 2>/dev/null";
+  const std::optional<std::string> src = atc::source_tree_of_build();
+  if (!src) return "installed " ATC_VERSION;
+  const std::string cmd = "git -C '" + *src + "' describe --always --dirty --abbrev=12 2>/dev/null";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   if (!pipe) return "unknown";
   char buf[128] = {0};
@@ -33,7 +39,9 @@ int main(int argc, char** argv) {
   atc::train::TrainConfig c;
   CLI::App app{"atc_train: PPO training of the D2MAV-A speed-advisory policy.\n"
                "Example: atc_train --episodes 3000 --seed 1 --out runs/train"};
-  app.add_option("--case", c.scenario, "Training case or scenario file (default A)");
+  app.add_option("--case", c.scenario,
+                 "Training case or scenario file (default A), or procedural: episode e flies procedural sector e of "
+                 "generator seed --seed, never one of A-D (airspace_sim/scenario/procedural.h)");
   app.add_option("--density", c.density, "Density preset (default, high, low)");
   app.add_option("--episodes", c.episodes, "Episodes to train")->check(CLI::Range(1L, 100000000L));
   atc::add_seed_option(app, c.seed, "Seed of weights, shuffles and dropout masks");
@@ -60,6 +68,7 @@ int main(int argc, char** argv) {
                "Continue the run whose checkpoint is in --out (same options); without one, start it");
   bool quiet = false;
   app.add_flag("--quiet", quiet, "No per-update line");
+  atc::add_data_dir_option(app);
   CLI11_PARSE(app, argc, argv);
   c.source_revision = git_revision();
   const auto t0 = std::chrono::steady_clock::now();

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "airspace_sim/scenario/overrides.h"
+#include "airspace_sim/scenario/procedural.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/format.h"
@@ -15,10 +16,13 @@
 #include "airspace_sim/util/parallel_for.h"
 #include "doda/nn/model_file.h"
 #include "doda/train/checkpoint.h"
+#include "airspace_sim/util/data_dir.h"
 
 namespace atc::train {
 namespace {
 
+
+bool is_procedural(const TrainConfig& c) { return c.scenario == "procedural"; }
 
 nn::ModelInfo model_info(const TrainConfig& c, const Sector& sector, long episodes, double rolling) {
   nn::ModelInfo info;
@@ -28,8 +32,9 @@ nn::ModelInfo model_info(const TrainConfig& c, const Sector& sector, long episod
   info.tas_min_mps = sector.performance().tas_min_mps;
   info.tas_max_mps = sector.performance().tas_max_mps;
   info.los_nm = sector.scenario().separation.los_nm;
-  info.training_case = sector.scenario().name;
-  info.training_density = sector.scenario().traffic.density;
+  info.training_case = is_procedural(c) ? "procedural" : sector.scenario().name;
+  info.training_density = is_procedural(c) ? "procedural" : sector.scenario().traffic.density;
+  if (is_procedural(c)) info.max_route_nm = ProceduralSpec{}.max_route_nm;
   info.training_seed = c.seed;
   info.episodes = episodes;
   info.rolling_mean_score = rolling;
@@ -45,7 +50,7 @@ nn::ModelInfo model_info(const TrainConfig& c, const Sector& sector, long episod
 }
 
 void plot(const std::string& dir) {
-  const std::string gp = std::string(ATC_SOURCE_DIR) + "/doda/train/plot_learning_curve.gp";
+  const std::string gp = data_path(DataItem::kTrainPlots) + "/plot_learning_curve.gp";
   const std::string cmd = "command -v gnuplot >/dev/null 2>&1 && gnuplot -e \"dir='" + dir + "'\" '" + gp +
                           "' >/dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) {
@@ -75,8 +80,16 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
   if (c.episodes_per_update < 1) throw std::invalid_argument("--episodes-per-update must be at least 1");
   if (c.threads < 1 || c.threads > 64) throw std::invalid_argument("--threads must be in [1, 64]");
   if (c.rolling_window < 1) throw std::invalid_argument("--window must be at least 1");
-  const auto sector = std::make_shared<const Sector>(
-      apply_overrides(load_scenario(c.scenario), ScenarioOverrides{c.density, std::nullopt, std::nullopt}));
+  // "procedural": episode e flies procedural sector e of generator seed
+  // c.seed (its own geometry and inter-arrival window, never one of A-D);
+  // otherwise every episode flies the one case at c.density.
+  const std::vector<SectorSignature> excluded = is_procedural(c) ? evaluation_signatures() : std::vector<SectorSignature>{};
+  const auto sector_of_episode = [&](long e) {
+    return std::make_shared<const Sector>(procedural_sector(c.seed, static_cast<std::uint64_t>(e), excluded));
+  };
+  const auto sector = is_procedural(c) ? sector_of_episode(0)
+                                       : std::make_shared<const Sector>(apply_overrides(
+                                             load_scenario(c.scenario), ScenarioOverrides{c.density, std::nullopt, std::nullopt}));
   prepare_output_dir(c.out_dir, "--out");
 
   nn::Parameters<float> params =
@@ -86,8 +99,8 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
   episode_config.observation = c.observation;
 
   nlohmann::ordered_json cj;
-  cj["scenario"] = sector->scenario().name;
-  cj["density"] = sector->scenario().traffic.density;
+  cj["scenario"] = is_procedural(c) ? "procedural" : sector->scenario().name;
+  cj["density"] = is_procedural(c) ? "procedural" : sector->scenario().traffic.density;
   cj["seed"] = c.seed;
   cj["episode_seed_base"] = c.episode_seed_base;
   cj["episodes"] = c.episodes;
@@ -160,7 +173,7 @@ TrainResult train(const TrainConfig& c, const std::function<void(const TrainProg
     parallel_for(count, c.threads, [&](int /*worker*/, int i) {
       const long e = episode + i;
       batch[static_cast<std::size_t>(i)] =
-          collect_episode(sector, params, c.episode_seed_base + static_cast<std::uint64_t>(e), static_cast<int>(e),
+          collect_episode(is_procedural(c) ? sector_of_episode(e) : sector, params, c.episode_seed_base + static_cast<std::uint64_t>(e), static_cast<int>(e),
                           episode_config, c.reward, c.ppo.gamma, c.ppo.lambda);
     });
     std::vector<Transition> transitions;

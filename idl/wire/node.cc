@@ -1,4 +1,5 @@
 #include "idl/wire/node.h"
+#include "idl/wire/port_mapping.h"
 
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -62,7 +63,7 @@ bool own_socket_on(std::uint16_t port) {
 Node::Node(const NodeOptions& options) : options_(options) {
   if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
     throw WireError("domain id must be in [0, " + std::to_string(kMaxDomainId) + "], got " +
-                    std::to_string(options.domain_id) + " (the profiles give every domain 500 ports)");
+                    std::to_string(options.domain_id) + " (the wide port mapping gives every domain 500 ports, port_mapping.h)");
   }
   load_qos_profile(options.qos_profile);
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -76,8 +77,12 @@ Node::Node(const NodeOptions& options) : options_(options) {
   // must not move (peers look for it there), and a search from the hint,
   // not from 2, keeps a new agent off the ports an agent left a moment ago.
   wire.builtin.mutation_tries = 0;
+  const PortMapping ports_mapping = current_port_mapping();  // port_mapping.h: standard unless a run needs more
+  apply_port_mapping(ports_mapping, qos);
+  check_identity(options.security);  // a wrong file would fail creation without a word
+  apply_security(options.security, qos);
   if (options.adjust_participant) options.adjust_participant(qos);
-  if (options.on_peer_event) peer_log_ = std::make_unique<PeerLog>(options.on_peer_event);
+  peer_log_ = std::make_unique<PeerLog>(options.on_peer_event);
   // Creates the participant on `id`; false if another process bound its ports first.
   // Both ports are checked: two processes starting on one id at once can
   // each win one of them, and the one left with the metatraffic port alone
@@ -104,10 +109,11 @@ Node::Node(const NodeOptions& options) : options_(options) {
                       " is taken): is another run using it? choose another --domain");
     }
   } else {
-    // The first id from the hint whose ports are free, wrapping around inside 2..244.
-    constexpr int kOthers = kParticipantsPerDomain - kFirstOtherParticipantId;
-    for (int k = 0; k < kOthers; ++k) {
-      const int id = kFirstOtherParticipantId + static_cast<int>((options.id_search_start + static_cast<std::uint32_t>(k)) % kOthers);
+    // The first id from the hint whose ports are free, wrapping around inside
+    // 2..119 (standard ports) or 2..244 (wide).
+    const int others = participants_per_host(ports_mapping) - kFirstOtherParticipantId;
+    for (int k = 0; k < others; ++k) {
+      const int id = kFirstOtherParticipantId + static_cast<int>((options.id_search_start + static_cast<std::uint32_t>(k)) % static_cast<std::uint32_t>(others));
       if (ports_free(unicast_ports(wire.port, options.domain_id, id)) && create(id)) break;  // made, or failed otherwise
     }
   }
@@ -117,19 +123,41 @@ Node::Node(const NodeOptions& options) : options_(options) {
                     (options.participant_id >= 0 ? std::string()
                                                  : " (free ports were looked for among participant ids " +
                                                        std::to_string(kFirstOtherParticipantId) + ".." +
-                                                       std::to_string(kParticipantsPerDomain - 1) + ")"));
+                                                       std::to_string(participants_per_host(ports_mapping) - 1) + ")"));
   }
-  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (publisher_ == nullptr || subscriber_ == nullptr) throw WireError("cannot create the publisher/subscriber");
+  publisher_for({});
+  subscriber_for({});
+}
+
+dds::Publisher* Node::publisher_for(const std::vector<std::string>& partitions) {
+  if (auto it = publishers_.find(partitions); it != publishers_.end()) return it->second;
+  dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+  for (const auto& p : partitions) qos.partition().push_back(p.c_str());
+  dds::Publisher* pub = participant_->create_publisher(qos);
+  if (pub == nullptr) throw WireError("cannot create a publisher (partitions: " + std::to_string(partitions.size()) + ")");
+  return publishers_.emplace(partitions, pub).first->second;
+}
+
+dds::Subscriber* Node::subscriber_for(const std::vector<std::string>& partitions) {
+  if (auto it = subscribers_.find(partitions); it != subscribers_.end()) return it->second;
+  dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  for (const auto& p : partitions) qos.partition().push_back(p.c_str());
+  dds::Subscriber* sub = participant_->create_subscriber(qos);
+  if (sub == nullptr) throw WireError("cannot create a subscriber (partitions: " + std::to_string(partitions.size()) + ")");
+  return subscribers_.emplace(partitions, sub).first->second;
 }
 
 Node::~Node() {
   // Reverse order of creation: endpoints, then topics, then the participant.
-  for (auto it = readers_.rbegin(); it != readers_.rend(); ++it) subscriber_->delete_datareader(*it);
-  for (auto it = writers_.rbegin(); it != writers_.rend(); ++it) publisher_->delete_datawriter(*it);
-  if (subscriber_) participant_->delete_subscriber(subscriber_);
-  if (publisher_) participant_->delete_publisher(publisher_);
+  // (Fast DDS 2.9 hands out an entity's own publisher/subscriber as const only.)
+  for (auto it = readers_.rbegin(); it != readers_.rend(); ++it) {
+    const_cast<dds::Subscriber*>((*it)->get_subscriber())->delete_datareader(*it);
+  }
+  for (auto it = writers_.rbegin(); it != writers_.rend(); ++it) {
+    const_cast<dds::Publisher*>((*it)->get_publisher())->delete_datawriter(*it);
+  }
+  for (auto& [partitions, sub] : subscribers_) participant_->delete_subscriber(sub);
+  for (auto& [partitions, pub] : publishers_) participant_->delete_publisher(pub);
   for (auto& [name, topic] : topics_) participant_->delete_topic(topic);
   if (participant_) dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }

@@ -25,21 +25,24 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "idl/wire/peer_log.h"
 #include "idl/wire/qos_profile.h"
+#include "idl/wire/security.h"
 #include "idl/wire/topics.h"
 
 namespace atc::wire {
 
 namespace dds = eprosima::fastdds::dds;
 
-/// With the profiles' port gains (500 ports a domain) the RTPS ports of
-/// domain 115 are the last below 65536.
+/// With the wide port mapping (500 ports a domain, port_mapping.h) the RTPS
+/// ports of domain 115 are the last below 65536.
 inline constexpr int kMaxDomainId = 115;
-/// Participant ids 0..244 have their ports inside their domain's 500.
+/// Participant ids at most (the wide mapping's 0..244; the standard one,
+/// the default, has 0..119: participants_per_host()).
 inline constexpr int kParticipantsPerDomain = 245;
 
 /// Participant ids. The one-host profile announces only to the ports of ids
@@ -66,7 +69,11 @@ struct NodeOptions {
   std::function<void(dds::DomainParticipantQos&)> adjust_participant = {};
   /// Told of peers dropped for their lease and found again (PeerLog).
   PeerLog::Sink on_peer_event = {};
+  /// DDS-Security (security.h): checked before the participant is made.
+  SecurityConfig security = {};
 };
+
+inline bool written_by(const eprosima::fastrtps::rtps::GUID_t& writer, std::uint32_t pid);
 
 /// A received sample with the writer that sent it.
 template <typename Msg>
@@ -134,37 +141,52 @@ class Node final {
 
   /// A writer with its topic's profile, optionally adjusted in code before
   /// it is created (a deadline that depends on the run's time scale).
+  /// `partitions`: its publisher's partitions (none: the default one).
   template <typename Msg>
-  Writer<Msg> writer(const std::function<void(dds::DataWriterQos&)>& adjust = {}) {
+  Writer<Msg> writer(const std::function<void(dds::DataWriterQos&)>& adjust = {},
+                     const std::vector<std::string>& partitions = {}) {
     dds::DataWriterQos qos;
-    if (publisher_->get_datawriter_qos_from_profile(TopicTraits<Msg>::kWriterProfile, qos) != ReturnCode_t::RETCODE_OK) {
+    if (publisher_for({})->get_datawriter_qos_from_profile(TopicTraits<Msg>::kWriterProfile, qos) != ReturnCode_t::RETCODE_OK) {
       throw WireError(std::string("no data_writer profile ") + TopicTraits<Msg>::kWriterProfile);
     }
     if (adjust) adjust(qos);
-    dds::DataWriter* w = publisher_->create_datawriter(topic<Msg>(), qos);
+    dds::DataWriter* w = publisher_for(partitions)->create_datawriter(topic<Msg>(), qos);
     if (w == nullptr) throw WireError(std::string("cannot create the writer of ") + TopicTraits<Msg>::kName);
     writers_.push_back(w);
     return Writer<Msg>(w);
   }
 
   /// A reader with its topic's profile, optionally adjusted before creation.
+  /// `partitions`: its subscriber's partitions (none: the default one).
   template <typename Msg>
-  Reader<Msg> reader(const std::function<void(dds::DataReaderQos&)>& adjust = {}) {
+  Reader<Msg> reader(const std::function<void(dds::DataReaderQos&)>& adjust = {},
+                     const std::vector<std::string>& partitions = {}) {
     dds::DataReaderQos qos;
-    if (subscriber_->get_datareader_qos_from_profile(TopicTraits<Msg>::kReaderProfile, qos) != ReturnCode_t::RETCODE_OK) {
+    if (subscriber_for({})->get_datareader_qos_from_profile(TopicTraits<Msg>::kReaderProfile, qos) != ReturnCode_t::RETCODE_OK) {
       throw WireError(std::string("no data_reader profile ") + TopicTraits<Msg>::kReaderProfile);
     }
     if (adjust) adjust(qos);
-    dds::DataReader* r = subscriber_->create_datareader(topic<Msg>(), qos);
+    dds::DataReader* r = subscriber_for(partitions)->create_datareader(topic<Msg>(), qos);
     if (r == nullptr) throw WireError(std::string("cannot create the reader of ") + TopicTraits<Msg>::kName);
     readers_.push_back(r);
     return Reader<Msg>(r);
   }
 
   dds::DomainParticipant& participant() { return *participant_; }
-  /// Peers dropped and found again so far (0 without on_peer_event).
-  long peers_dropped() const { return peer_log_ ? peer_log_->dropped() : 0; }
-  long peers_found_again() const { return peer_log_ ? peer_log_->found_again() : 0; }
+  /// Peers dropped and found again so far.
+  long peers_dropped() const { return peer_log_->dropped(); }
+  long peers_found_again() const { return peer_log_->found_again(); }
+  /// Whether a sample's writer belongs to process `pid` (0: any), as far as
+  /// this node can tell. With DDS-Security a GUID prefix is derived from the
+  /// certificate and holds no pid; access control has checked the writer's
+  /// role instead (only airspace_sim writes sweeps), so every writer passes.
+  bool written_by(const eprosima::fastrtps::rtps::GUID_t& writer, std::uint32_t pid) const {
+    return options_.security.enabled() || wire::written_by(writer, pid);
+  }
+  /// The partitions of a remote writer as discovered (PeerLog).
+  std::optional<std::vector<std::string>> writer_partitions(const eprosima::fastrtps::rtps::GUID_t& writer) const {
+    return peer_log_->writer_partitions(writer);
+  }
   const NodeOptions& options() const { return options_; }
 
  private:
@@ -182,11 +204,15 @@ class Node final {
     return t;
   }
 
+  /// The publisher (subscriber) of a partition list, made on first use.
+  dds::Publisher* publisher_for(const std::vector<std::string>& partitions);
+  dds::Subscriber* subscriber_for(const std::vector<std::string>& partitions);
+
   NodeOptions options_;
   std::unique_ptr<PeerLog> peer_log_;  // outlives the participant
   dds::DomainParticipant* participant_ = nullptr;
-  dds::Publisher* publisher_ = nullptr;
-  dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::vector<std::string>, dds::Publisher*> publishers_;
+  std::map<std::vector<std::string>, dds::Subscriber*> subscribers_;
   std::map<std::string, dds::Topic*> topics_;
   std::vector<dds::DataWriter*> writers_;
   std::vector<dds::DataReader*> readers_;

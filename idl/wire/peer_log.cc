@@ -17,7 +17,7 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
       const std::lock_guard<std::mutex> lock(mutex_);
       dropped_peers_.insert(peer);
     }
-    sink_(PeerEvent::kDropped, peer);
+    if (sink_) sink_(PeerEvent::kDropped, peer);
   } else if (info.status == Info::DISCOVERED_PARTICIPANT) {
     bool again = false;
     {
@@ -26,9 +26,27 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
     }
     if (again) {
       ++found_again_;
-      sink_(PeerEvent::kFoundAgain, peer);
+      if (sink_) sink_(PeerEvent::kFoundAgain, peer);
     }
   }
+}
+
+void PeerLog::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* /*participant*/,
+                                     eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  using Info = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (info.status == Info::DISCOVERED_WRITER || info.status == Info::CHANGED_QOS_WRITER) {
+    writer_partitions_[info.info.guid()] = info.info.m_qos.m_partition.names();
+  } else {
+    writer_partitions_.erase(info.info.guid());
+  }
+}
+
+std::optional<std::vector<std::string>> PeerLog::writer_partitions(const eprosima::fastrtps::rtps::GUID_t& writer) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = writer_partitions_.find(writer);
+  if (it == writer_partitions_.end()) return std::nullopt;
+  return it->second;
 }
 
 PeerLog::Sink log_peers_found_again(std::string component) {

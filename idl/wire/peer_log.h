@@ -6,9 +6,16 @@
 /// does not always match the peer's endpoints again: when 2 cores ran 100
 /// agents that each read every aircraft's state sample, most agents dropped
 /// this way recovered and some never answered again, which is why a process
-/// wants to know.
+/// wants to know. It also keeps the partitions of every remote writer
+/// discovered: with DDS-Security, access control has checked them against
+/// the writer's permissions, so an advisory writer's partition tells which
+/// aircraft its participant may speak for (security.h).
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
+#include <map>
+#include <optional>
+#include <vector>
 
 #include <atomic>
 #include <functional>
@@ -28,6 +35,12 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+
+  /// The partitions of the remote writer `writer` as discovered; nullopt if
+  /// it is not (or no longer) known.
+  std::optional<std::vector<std::string>> writer_partitions(const eprosima::fastrtps::rtps::GUID_t& writer) const;
 
   long dropped() const { return dropped_.load(); }
   long found_again() const { return found_again_.load(); }
@@ -36,8 +49,9 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   Sink sink_;
   std::atomic<long> dropped_{0};
   std::atomic<long> found_again_{0};
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::set<std::string> dropped_peers_;  // guarded by mutex_
+  std::map<eprosima::fastrtps::rtps::GUID_t, std::vector<std::string>> writer_partitions_;  // guarded by mutex_
 };
 
 /// A sink for the simulator and the supervisor: logs peers found again as

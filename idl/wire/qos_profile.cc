@@ -10,13 +10,14 @@
 #include <set>
 
 #include "idl/wire/topics.h"
+#include "airspace_sim/util/data_dir.h"
 
 namespace atc::wire {
 
 std::string resolve_qos_profile(const std::string& option) {
   if (!option.empty()) return option;
   if (const char* env = std::getenv(kQosEnvVar); env != nullptr && *env != '\0') return env;
-  return std::string(ATC_SOURCE_DIR) + "/deploy/qos/clean.xml";
+  return data_path(DataItem::kQosProfiles) + "/clean.xml";
 }
 
 void load_qos_profile(const std::string& path) {

@@ -57,9 +57,13 @@ class Launcher {
     // orphan grace period. Declared before the node (reader_events.h).
     EventLoop loop(stop_);
     wire::ReaderEvents events([&loop] { loop.notify(); });
-    wire::Node node({.domain_id = o_.domain, .qos_profile = o_.qos, .name = "atc_launcher " + o_.host});
-    announce_ = node.writer<msg::HostAnnounce>();
-    status_ = node.writer<msg::LaunchStatus>();
+    wire::Node node({.domain_id = o_.domain,
+                     .qos_profile = o_.qos,
+                     .name = "atc_launcher " + o_.host,
+                     .security = {o_.keystore, wire::launcher_identity(o_.host)}});
+    // In this host's partition: with DDS-Security only launcher_HOST may write there (security.h).
+    announce_ = node.writer<msg::HostAnnounce>({}, {wire::host_partition(o_.host)});
+    status_ = node.writer<msg::LaunchStatus>({}, {wire::host_partition(o_.host)});
     requests_ = node.reader<msg::LaunchRequest>();
     events.watch_data_and_liveliness(requests_.raw());
     log(fmt("host %s, capacity %d, domain %d, QoS %s, logs in %s", o_.host.c_str(), o_.capacity, o_.domain,
@@ -170,6 +174,10 @@ class Launcher {
     std::vector<std::string> argv{r.program() == msg::AIRSPACE_SIM ? sim_binary_ : agent_binary_};
     for (std::size_t i = 0; i < r.args().size(); ++i) {
       const std::string a = r.args()[i].to_string();
+      if (a == "--secure" || a.starts_with("--secure=")) {  // this host's keystore, or none
+        i += a == "--secure" ? 1 : 0;
+        continue;
+      }
       argv.push_back(a);
       // This host's profile and domain, whatever the supervisor's are.
       if ((a == "--qos" || a == "--domain") && i + 1 < r.args().size()) {
@@ -177,6 +185,7 @@ class Launcher {
         ++i;
       }
     }
+    if (!o_.keystore.empty()) argv.insert(argv.end(), {"--secure", o_.keystore});
     try {
       const fs::path dir = fs::path(o_.log_dir) / fmt("run_%llu", static_cast<unsigned long long>(r.run_id()));
       fs::create_directories(dir);

@@ -19,6 +19,7 @@ struct LauncherOptions {
   int capacity = 64;      // processes at once
   int domain = 0;
   std::string qos;        // this host's profile (resolved path)
+  std::string keystore;            // --secure: DDS-Security keystore (empty: plain DDS)
   std::string log_dir;    // processes' output goes to files here
   double orphan_grace_s = 60.0;  // stop a gone supervisor's processes after this
   std::string sim_binary;    // default: this build's

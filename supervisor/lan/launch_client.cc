@@ -51,13 +51,32 @@ class RemoteProcess final : public ManagedProcess {
 
 LaunchClient::LaunchClient(wire::Node& node, std::chrono::milliseconds host_timeout, EventLoop& loop,
                            wire::ReaderEvents& events)
-    : hosts_(host_timeout),
+    : node_(node),
+      hosts_(host_timeout),
       loop_(loop),
       requests_(node.writer<msg::LaunchRequest>()),
-      statuses_(node.reader<msg::LaunchStatus>()),
-      announces_(node.reader<msg::HostAnnounce>()) {
+      statuses_(node.reader<msg::LaunchStatus>({}, {wire::kAllHostPartitions})),
+      announces_(node.reader<msg::HostAnnounce>({}, {wire::kAllHostPartitions})) {
   events.watch_data(statuses_.raw());
   events.watch_data(announces_.raw());
+}
+
+bool LaunchClient::announced_by_launcher_of(const std::string& host, const eprosima::fastrtps::rtps::GUID_t& writer,
+                                           std::uint32_t pid) {
+  if (!node_.options().security.enabled()) return wire::written_by(writer, pid);
+  // Its partition host_HOST, which access control granted only to launcher_HOST;
+  // its participant then speaks for the host (statuses).
+  const auto partitions = node_.writer_partitions(writer);
+  if (!partitions || wire::host_of_partitions(*partitions) != host) return false;
+  launcher_participants_[host] = writer.guidPrefix;
+  return true;
+}
+
+bool LaunchClient::from_launcher_of(const std::string& host, const eprosima::fastrtps::rtps::GUID_t& writer,
+                                    std::uint32_t pid) const {
+  if (!node_.options().security.enabled()) return wire::written_by(writer, pid);
+  const auto it = launcher_participants_.find(host);
+  return it != launcher_participants_.end() && it->second == writer.guidPrefix;
 }
 
 std::vector<std::string> LaunchClient::pump() {
@@ -65,11 +84,11 @@ std::vector<std::string> LaunchClient::pump() {
   std::vector<wire::Received<msg::HostAnnounce>> announces;
   announces_.take(announces);
   for (const auto& a : announces) {
-    if (!wire::written_by(a.writer, a.data.launcher_pid())) {
+    const std::string host = a.data.host().to_string();
+    if (!announced_by_launcher_of(host, a.writer, a.data.launcher_pid())) {
       ++foreign_;
       continue;
     }
-    const std::string host = a.data.host().to_string();
     if (hosts_.heard(host, a.data.launcher_pid(), a.data.launcher_incarnation(), a.data.capacity(), a.data.running(), now)) {
       // Its children died with the old launcher, and the new one ignores
       // requests for the old one: no status will ever come for them.
@@ -81,7 +100,7 @@ std::vector<std::string> LaunchClient::pump() {
   for (const auto& s : statuses) {
     const std::string host = s.data.host().to_string();
     const HostInfo* h = hosts_.find(host);
-    if (h == nullptr || !wire::written_by(s.writer, h->launcher_pid)) {
+    if (h == nullptr || !from_launcher_of(host, s.writer, h->launcher_pid)) {
       ++foreign_;
       continue;
     }

@@ -74,6 +74,16 @@ class LaunchClient final {
   /// Ends, with `why`, every process of `host` not yet ended.
   void end_on_host(const std::string& host, const std::string& why);
 
+  /// Whether an announcement of `host` comes from its launcher: with
+  /// DDS-Security, from a writer in the partition only launcher_HOST is
+  /// granted (security.h); plain, from the process it names.
+  bool announced_by_launcher_of(const std::string& host, const eprosima::fastrtps::rtps::GUID_t& writer, std::uint32_t pid);
+  /// Whether a status of `host` comes from its launcher: secure, from the
+  /// participant whose announcement was accepted; plain, from its process.
+  bool from_launcher_of(const std::string& host, const eprosima::fastrtps::rtps::GUID_t& writer, std::uint32_t pid) const;
+
+  wire::Node& node_;
+  std::map<std::string, eprosima::fastrtps::rtps::GuidPrefix_t> launcher_participants_;  // secure: by host
   HostDirectory hosts_;
   EventLoop& loop_;
   wire::Writer<msg::LaunchRequest> requests_;

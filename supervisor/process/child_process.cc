@@ -19,6 +19,8 @@ namespace atc {
 
 std::string build_executable(const std::string& relative) {
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+  const std::filesystem::path installed = self.parent_path() / std::filesystem::path(relative).filename();
+  if (self.parent_path().filename() == "bin" && std::filesystem::exists(installed)) return installed.string();
   return (self.parent_path().parent_path() / relative).string();
 }
 

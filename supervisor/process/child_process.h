@@ -16,8 +16,9 @@
 
 namespace atc {
 
-/// An executable of this build tree: `relative` to the build directory of
-/// the running program (build/<dir>/<program> -> build/<relative>).
+/// A sibling program of the running one: installed, in the same bin/
+/// directory (<prefix>/bin/<name of relative>); in a build tree, `relative`
+/// to the build directory (build/<dir>/<program> -> build/<relative>).
 std::string build_executable(const std::string& relative);
 
 class ChildProcess final : public ManagedProcess {

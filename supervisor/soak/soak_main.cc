@@ -23,6 +23,7 @@
 #include <map>
 #include <optional>
 
+#include "airspace_sim/cli/data_dir_option.h"
 #include "airspace_sim/cli/options.h"
 #include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/format.h"
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
   atc::wire::add_domain_option(app, o.domain);
   atc::wire::add_qos_option(app, qos, "QoS profile file");
   app.add_option("--out", o.out_dir, "Output directory (results, logs/, soak_report.txt, soak_samples.csv)")->required();
+  atc::add_data_dir_option(app);
   CLI11_PARSE(app, argc, argv);
   if (o.scenario.scenario.empty()) o.scenario.scenario = "B";
   if (app.count("--policy") == 0) o.policy.name = "baseline";  // a learned policy: the agents load the model

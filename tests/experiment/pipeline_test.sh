@@ -83,4 +83,34 @@ sed -i 's/profiles: \[clean, noisy\]/profiles: [noisy]/; s/cases: \[B, C\]/cases
 "$EXP" "$TMP/inproc/experiment.yaml" --quiet --no-plots >/dev/null 2>&1
 cmp -s "$TMP/dist/table.csv" "$TMP/inproc/table.csv" && ok "distributed cells equal the in-process cells" \
   || { fail "distributed table differs"; diff "$TMP/dist/table.csv" "$TMP/inproc/table.csv"; }
+# A cell made otherwise (its cell.json names another ISA level) is never
+# overwritten unasked: the run goes to a fresh runs/reduced instead; an
+# explicit --out there is refused; --update recomputes it in place.
+cp -r "$TMP/full" "$TMP/elsewhere"
+made=$TMP/elsewhere/cells/B_default_clean_baseline/cell.json
+sed -i 's/x86-64-v[0-9]/x86-64-v9/' "$made"
+sum=$(md5sum <"$made")
+(cd "$TMP" && "$EXP" "$TMP/elsewhere/experiment.yaml" --quiet --no-plots >"$TMP/elsewhere.out" 2>&1) || fail "fresh run: exit $?"
+grep -q "made otherwise (B_default_clean_baseline: isa: \"x86-64-v9\" there" "$TMP/elsewhere.out" && [ "$(md5sum <"$made")" = "$sum" ] \
+  && cmp -s "$TMP/runs/reduced/table.csv" "$TMP/full/table.csv" \
+  && ok "cells made otherwise kept; the run went to runs/reduced: $(grep -o 'writing to [^ ]*' "$TMP/elsewhere.out")" \
+  || fail "made otherwise: $(cat "$TMP/elsewhere.out")"
+"$EXP" "$TMP/elsewhere/experiment.yaml" --out "$TMP/elsewhere" --quiet --no-plots >"$TMP/refused.out" 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q -- "--update recomputes them there" "$TMP/refused.out" && ok "--out over them refused (exit 2)" \
+  || fail "--out over cells made otherwise: exit $code, $(cat "$TMP/refused.out")"
+"$EXP" "$TMP/elsewhere/experiment.yaml" --update --quiet --no-plots >"$TMP/update.out" 2>&1 || fail "--update: exit $?"
+grep -q "11 finished before" "$TMP/update.out" && ! grep -q "x86-64-v9" "$made" && grep -q '"made_with"' "$made" \
+  && ok "--update recomputed the one cell in place" || fail "--update: $(head -2 "$TMP/update.out")"
+
+# --verify recomputes a sample into a scratch directory: identical; a
+# changed number is found, with its file and line.
+TMPDIR=$TMP "$EXP" --verify "$TMP/full/experiment.yaml" --sample 3 --quiet >"$TMP/verify.out" 2>&1; code=$?
+[ "$code" -eq 0 ] && [ "$(grep -c ': identical (committed on' "$TMP/verify.out")" -eq 3 ] \
+  && ok "--verify --sample 3: 3 cells identical" || fail "--verify: exit $code, $(cat "$TMP/verify.out")"
+sed -i '$ s/,[0-9.]*$/,999/' "$TMP/full/cells/C_default_clean_hold/simulations.csv"
+TMPDIR=$TMP "$EXP" --verify "$TMP/full/experiment.yaml" --sample 3 --quiet >"$TMP/verify2.out" 2>&1; code=$?
+[ "$code" -eq 1 ] && grep -q "C_default_clean_hold: differs (committed on .*simulations.csv:[0-9]*: committed \".*,999\"" "$TMP/verify2.out" \
+  && ok "--verify finds the changed number: $(grep -o 'simulations.csv:[0-9]*' "$TMP/verify2.out")" \
+  || fail "--verify of a changed cell: exit $code, $(cat "$TMP/verify2.out")"
+[ -z "$(ls -d "$TMP"/atc-verify.* 2>/dev/null)" ] && ok "scratch directories removed" || fail "left: $(ls -d "$TMP"/atc-verify.*)"
 [ "$FAILURES" -eq 0 ] && echo "all passed" || { echo "$FAILURES failure(s)"; exit 1; }

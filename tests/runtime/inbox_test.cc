@@ -39,10 +39,10 @@ class AdvisoryInboxTest : public ::testing::Test {
 };
 
 TEST_F(AdvisoryInboxTest, AcceptsTheListedAgentsAdvisoryForTheCurrentStep) {
-  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1001), "");
+  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1), "");
   EXPECT_FALSE(inbox.complete());
   EXPECT_EQ(inbox.awaited(), std::vector<AircraftId>{2});
-  EXPECT_EQ(inbox.offer(advisory(2, 5, 1002), 1002), "");
+  EXPECT_EQ(inbox.offer(advisory(2, 5, 1002), 2), "");
   EXPECT_TRUE(inbox.complete());
   ASSERT_NE(inbox.advisory(1), nullptr);
   EXPECT_EQ(inbox.advisory(1)->action(), msg::SpeedAction::SPEED_UP);
@@ -56,22 +56,22 @@ TEST_F(AdvisoryInboxTest, RejectsAndCountsEveryKindOfBadAdvisory) {
   garbage.action(static_cast<msg::SpeedAction>(77));
   msg::SpeedAdvisory other_run = advisory(1, 5, 1001);
   other_run.run_id(8);
-  EXPECT_NE(inbox.offer(nan, 1001).find("share"), std::string::npos);
-  EXPECT_NE(inbox.offer(garbage, 1001).find("enumeration"), std::string::npos);
-  EXPECT_NE(inbox.offer(other_run, 1001).find("another run"), std::string::npos);
-  EXPECT_NE(inbox.offer(advisory(1, 4, 1001), 1001).find("stale"), std::string::npos);
-  EXPECT_NE(inbox.offer(advisory(9, 5, 1001), 1001).find("not active"), std::string::npos);
-  // Agent 1001 speaking for aircraft 2; a foreign process claiming 1001's pid.
-  EXPECT_NE(inbox.offer(advisory(2, 5, 1001), 1001).find("not the agent"), std::string::npos);
-  EXPECT_NE(inbox.offer(advisory(1, 5, 1001), 4242).find("not the agent"), std::string::npos);
+  EXPECT_NE(inbox.offer(nan, 1).find("share"), std::string::npos);
+  EXPECT_NE(inbox.offer(garbage, 1).find("enumeration"), std::string::npos);
+  EXPECT_NE(inbox.offer(other_run, 1).find("another run"), std::string::npos);
+  EXPECT_NE(inbox.offer(advisory(1, 4, 1001), 1).find("stale"), std::string::npos);
+  EXPECT_NE(inbox.offer(advisory(9, 5, 1001), 1).find("not active"), std::string::npos);
+  // Agent 1001 (bound to aircraft 1) speaking for aircraft 2; an unbound writer claiming 1001's pid.
+  EXPECT_NE(inbox.offer(advisory(2, 5, 1001), 1).find("not the agent"), std::string::npos);
+  EXPECT_NE(inbox.offer(advisory(1, 5, 1001), std::nullopt).find("not the agent"), std::string::npos);
   EXPECT_EQ(inbox.rejected(), 7);
   EXPECT_EQ(inbox.advisory(1), nullptr);
   EXPECT_EQ(inbox.advisory(2), nullptr);
-  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1001), "");  // the real one still counts
-  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1001), "");  // the same sample again: ignored, not counted
+  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1), "");  // the real one still counts
+  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1), "");  // the same sample again: ignored, not counted
   msg::SpeedAdvisory changed = advisory(1, 5, 1001);
   changed.action(msg::SpeedAction::SLOW_DOWN);
-  EXPECT_NE(inbox.offer(changed, 1001).find("second"), std::string::npos);
+  EXPECT_NE(inbox.offer(changed, 1).find("second"), std::string::npos);
   EXPECT_EQ(inbox.rejected(), 8);
   EXPECT_EQ(inbox.advisory(1)->action(), msg::SpeedAction::SPEED_UP);
 }
@@ -79,12 +79,12 @@ TEST_F(AdvisoryInboxTest, RejectsAndCountsEveryKindOfBadAdvisory) {
 TEST_F(AdvisoryInboxTest, ADeadAgentsAircraftIsNotWaitedForAndItsReplacementTakesOver) {
   inbox.set_agent(2, 0, 0);  // the supervisor saw it die
   EXPECT_EQ(inbox.without_agent(), std::vector<AircraftId>{2});
-  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1001), "");
+  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1), "");
   EXPECT_TRUE(inbox.complete());
   inbox.set_agent(2, 2002, 1);
   EXPECT_TRUE(inbox.complete());  // a starting replacement is not waited for: its aircraft holds
-  EXPECT_NE(inbox.offer(advisory(2, 5, 1002, 0), 1002).find("not the agent"), std::string::npos);
-  EXPECT_EQ(inbox.offer(advisory(2, 5, 2002, 1), 2002), "");
+  EXPECT_NE(inbox.offer(advisory(2, 5, 1002, 0), 2).find("not the agent"), std::string::npos);
+  EXPECT_EQ(inbox.offer(advisory(2, 5, 2002, 1), 2), "");
   const std::vector<AircraftId> active{1, 2};
   inbox.begin_step(6, active);
   EXPECT_EQ(inbox.awaited(), (std::vector<AircraftId>{1, 2}));  // it answered once: waited for again
@@ -94,7 +94,7 @@ TEST(AdvisoryInbox, AnAdvisoryBeforeTheRosterEntryWaitsForIt) {
   AdvisoryInbox inbox(7, true);
   const std::vector<AircraftId> active{3};
   inbox.begin_step(0, active);
-  EXPECT_EQ(inbox.offer(advisory(3, 0, 3003), 3003), "");
+  EXPECT_EQ(inbox.offer(advisory(3, 0, 3003), 3), "");
   EXPECT_EQ(inbox.advisory(3), nullptr);
   EXPECT_EQ(inbox.why_awaited(3), "no roster entry for it yet");
   inbox.set_agent(3, 3003, 0);

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "idl/wire/node.h"
+#include "idl/wire/port_mapping.h"
 
 namespace atc {
 namespace {
@@ -19,8 +20,8 @@ namespace {
 std::string clean_profile() { return std::string(ATC_SOURCE_DIR) + "/deploy/qos/clean.xml"; }
 
 /// The metatraffic unicast port of participant `id` in `domain` (the
-/// profiles' ports: 7400 + 500 domain + 10 + 2 id); user traffic is the next.
-std::uint16_t metatraffic_port(int domain, int id) { return static_cast<std::uint16_t>(7400 + 500 * domain + 10 + 2 * id); }
+/// standard ports, port_mapping.h: 7400 + 250 domain + 10 + 2 id); user traffic is the next.
+std::uint16_t metatraffic_port(int domain, int id) { return static_cast<std::uint16_t>(7400 + 250 * domain + 10 + 2 * id); }
 
 int bind_loopback(std::uint16_t port) {
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
@@ -76,18 +77,21 @@ TEST(NodeIds, TheSearchForAFreeIdStartsAtTheHintAndWrapsAroundInsideTheDomain) {
   EXPECT_TRUE(holds_port(kDomain, 10));
   EXPECT_FALSE(holds_port(kDomain, 2));
   {
-    // 243 ids from 2: hint 261 folds onto 20, whose ports another process holds, so 21.
+    // 118 ids from 2 (the standard ports, port_mapping.h): hint 136 folds
+    // onto 20, whose ports another process holds, so 21.
     const PortsTaken other(kDomain, 20);
     ASSERT_TRUE(other.ok());
-    wire::Node aircraft_261({.domain_id = kDomain, .qos_profile = clean_profile(), .name = "aircraft 261", .id_search_start = 261});
+    wire::Node aircraft_136({.domain_id = kDomain, .qos_profile = clean_profile(), .name = "aircraft 136", .id_search_start = 136});
     EXPECT_TRUE(holds_port(kDomain, 21));
   }
   // The last id of the domain is taken: the search wraps around to 2 and
-  // never reaches the next domain's ports (id 245 of this domain).
-  const PortsTaken last(kDomain, wire::kParticipantsPerDomain - 1);
+  // never reaches the next domain's ports (id 120 of this domain).
+  const int per_host = wire::participants_per_host(wire::PortMapping::kStandard);
+  ASSERT_EQ(per_host, 120);
+  const PortsTaken last(kDomain, per_host - 1);
   ASSERT_TRUE(last.ok());
-  wire::Node aircraft_242({.domain_id = kDomain, .qos_profile = clean_profile(), .name = "aircraft 242", .id_search_start = 242});
-  EXPECT_FALSE(holds_port(kDomain, wire::kParticipantsPerDomain));
+  wire::Node aircraft_117({.domain_id = kDomain, .qos_profile = clean_profile(), .name = "aircraft 117", .id_search_start = 117});
+  EXPECT_FALSE(holds_port(kDomain, per_host));
   EXPECT_TRUE(holds_port(kDomain, 2));
 }
 

@@ -6,8 +6,13 @@
 // steps, advisories for unknown aircraft, radar sweeps of NaN reports and
 // sweeps that say the run has ended.
 // Nothing of it may be applied; every piece must be counted.
+// Against a secure run it attacks with what it has: no certificate, or a
+// keystore identity (--secure KS --identity aircraft_agent_3) whose
+// permissions let it create only some of its writers; the others are
+// skipped. Without the clock (not granted) it learns the step from sweeps.
+// --guid-pid P forges bytes 4-5 of its GUID prefix (the process id there).
 //
-//   atc_rogue --domain D --seconds S [--qos FILE]
+//   atc_rogue --domain D --seconds S [--qos FILE] [--partition P] [--secure KS --identity NAME] [--guid-pid P]
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -19,7 +24,21 @@
 #include <fastrtps/utils/IPLocator.h>
 
 #include "idl/wire/node.h"
+#include "idl/wire/port_mapping.h"
 #include "idl/wire/qos_profile.h"
+
+namespace {
+/// An entity the rogue's permissions may refuse: made if it can be, else none.
+template <typename Make>
+auto try_make(const char* what, Make make) -> std::optional<decltype(make())> {
+  try {
+    return make();
+  } catch (const std::exception& e) {
+    std::printf("rogue: no %s (%s)\n", what, e.what());
+    return std::nullopt;
+  }
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   int domain = 0;
@@ -29,17 +48,34 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain id")->required();
   app.add_option("--seconds", seconds, "How long to keep publishing");
   app.add_option("--qos", qos, "QoS profile file");
+  std::string partition = "aircraft_*";
+  app.add_option("--partition", partition, "Partition of its advisory writer (default aircraft_*: every reader's)");
+  atc::wire::SecurityConfig security;
+  app.add_option("--secure", security.keystore, "Keystore of the identity it attacks with");
+  app.add_option("--identity", security.identity, "Identity in that keystore");
+  int period_ms = 5;
+  app.add_option("--period-ms", period_ms, "Milliseconds between two rounds of samples")->check(CLI::Range(1, 10000));
+  int guid_pid = -1;
+  app.add_option("--guid-pid", guid_pid, "Forge the process id in its GUID prefix")->check(CLI::Range(0, 65535));
   CLI11_PARSE(app, argc, argv);
   using namespace atc;
   // A hostile node does not keep to the profile's two peers: it announces
   // itself to the discovery port of every participant id of the domain, so
   // the agents discover it too and receive its states.
   wire::NodeOptions options{.domain_id = domain, .qos_profile = wire::resolve_qos_profile(qos), .name = "rogue"};
-  options.adjust_participant = [domain](wire::dds::DomainParticipantQos& q) {
+  options.security = security;
+  options.adjust_participant = [domain, guid_pid](wire::dds::DomainParticipantQos& q) {
+    if (guid_pid >= 0) {
+      auto& prefix = q.wire_protocol().prefix;
+      for (int i = 0; i < 12; ++i) prefix.value[i] = static_cast<eprosima::fastrtps::rtps::octet>(0x40 + i);
+      prefix.value[4] = static_cast<eprosima::fastrtps::rtps::octet>(guid_pid & 0xFF);
+      prefix.value[5] = static_cast<eprosima::fastrtps::rtps::octet>(guid_pid >> 8);
+    }
     const auto& port = q.wire_protocol().port;
     auto& peers = q.wire_protocol().builtin.initialPeersList;
     peers.clear();
-    for (std::uint32_t id = 0; id < wire::kParticipantsPerDomain; ++id) {
+    const int per_host = wire::participants_per_host(wire::current_port_mapping());
+    for (std::uint32_t id = 0; id < static_cast<std::uint32_t>(per_host); ++id) {
       eprosima::fastrtps::rtps::Locator_t l;
       eprosima::fastrtps::rtps::IPLocator::setIPv4(l, 127, 0, 0, 1);
       l.port = port.getUnicastPort(static_cast<std::uint32_t>(domain), id);  // metatraffic unicast
@@ -47,20 +83,44 @@ int main(int argc, char** argv) {
     }
   };
   wire::Node node(options);
-  auto clock = node.reader<msg::SimClock>();
-  auto advisories = node.writer<msg::SpeedAdvisory>();
-  auto sweeps = node.writer<msg::RadarSweep>();
-  auto clocks = node.writer<msg::SimClock>();
-  auto roster = node.writer<msg::AgentRoster>();
-  auto lifecycle = node.writer<msg::AircraftLifecycle>();
-  std::vector<wire::Received<msg::SimClock>> got;
-  std::optional<msg::SimClock> now;
+  auto clock = try_make("clock reader", [&] { return node.reader<msg::SimClock>(); });
+  auto sweep_reader = try_make("sweep reader", [&] { return node.reader<msg::RadarSweep>(); });
+  auto advisories = try_make("advisory writer", [&] { return node.writer<msg::SpeedAdvisory>({}, {partition}); });
+  auto sweeps = try_make("sweep writer", [&] { return node.writer<msg::RadarSweep>(); });
+  auto clocks = try_make("clock writer", [&] { return node.writer<msg::SimClock>(); });
+  auto roster = try_make("roster writer", [&] { return node.writer<msg::AgentRoster>(); });
+  auto lifecycle = try_make("lifecycle writer", [&] { return node.writer<msg::AircraftLifecycle>(); });
+  // Writes where it may; counts what it sent.
   long sent = 0;
+  const auto send = [&sent](const auto& writer, const auto& sample) {
+    if (writer) {
+      writer->write(sample);
+      ++sent;
+    }
+  };
+  std::vector<wire::Received<msg::SimClock>> got;
+  std::vector<wire::Received<msg::RadarSweep>> got_sweeps;
+  std::optional<msg::SimClock> now;
+  long heard = 0;  // clocks and sweeps received: none when it is shut out
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < until) {
     got.clear();
-    clock.take(got);
+    if (clock) clock->take(got);
+    heard += static_cast<long>(got.size());
     if (!got.empty()) now = got.back().data;
+    got_sweeps.clear();
+    if (sweep_reader) sweep_reader->take(got_sweeps);
+    heard += static_cast<long>(got_sweeps.size());
+    if (!clock && !got_sweeps.empty()) {  // the step and the flying aircraft from the latest sweep
+      const auto& s = got_sweeps.back().data;
+      msg::SimClock c;
+      c.run_id(s.run_id());
+      c.step(s.step());
+      std::vector<std::uint32_t> ids;
+      for (const auto& r : s.reports()) ids.push_back(r.aircraft_id());
+      c.active_ids(ids);
+      now = c;
+    }
     if (now) {
       msg::RadarSweep sweep;  // broken reports of every aircraft
       sweep.run_id(now->run_id());
@@ -75,17 +135,17 @@ int main(int argc, char** argv) {
         a.share_hold(0.0f);
         a.share_speed_up(1.0f);
         a.agent_pid(4242 + id);  // not the agent's pid, and not this process's either
-        advisories.write(a);     // spoofed: well formed, wrong writer
+        send(advisories, a);     // spoofed: well formed, wrong writer
         msg::SpeedAdvisory garbage = a;
         garbage.action(static_cast<msg::SpeedAction>(7));
         garbage.share_hold(std::nanf(""));
-        advisories.write(garbage);
+        send(advisories, garbage);
         msg::SpeedAdvisory stale = a;
         stale.step(now->step() - 3);
-        advisories.write(stale);
+        send(advisories, stale);
         msg::SpeedAdvisory future = a;
         future.step(now->step() + 5);
-        advisories.write(future);
+        send(advisories, future);
         msg::AircraftState s;
         s.aircraft_id(id);
         s.run_id(now->run_id());
@@ -96,34 +156,32 @@ int main(int argc, char** argv) {
         r.aircraft_id(id);
         r.run_id(now->run_id());
         r.agent_pid(4242 + id);
-        roster.write(r);
+        send(roster, r);
         msg::AircraftLifecycle l;  // a fake loss of separation
         l.aircraft_id(id);
         l.run_id(now->run_id());
         l.event(msg::LifecycleEvent::LOST_SEPARATION);
-        lifecycle.write(l);
-        sent += 6;
+        send(lifecycle, l);
       }
       sweep.phase(msg::RunPhase::RUN_STEP);
-      sweeps.write(sweep);
+      send(sweeps, sweep);
       msg::RadarSweep end;  // "the run is over": no agent may stop for it
       end.run_id(now->run_id());
       end.step(now->step());
       end.phase(msg::RunPhase::RUN_FINISHED);
-      sweeps.write(end);
+      send(sweeps, end);
       msg::SpeedAdvisory unknown;
       unknown.share_hold(1.0f);
       unknown.aircraft_id(9999);
       unknown.run_id(now->run_id());
       unknown.step(now->step());
-      advisories.write(unknown);
+      send(advisories, unknown);
       msg::SimClock fake = *now;  // a clock racing ahead
       fake.step(now->step() + 1);
-      clocks.write(fake);
-      sent += 4;
+      send(clocks, fake);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(period_ms));
   }
-  std::printf("rogue: %ld samples sent\n", sent);
+  std::printf("rogue: %ld samples sent, %ld heard\n", sent, heard);
   wire::exit_without_goodbye(0);
 }

@@ -19,6 +19,7 @@
 #include "doda/nn/model_file.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/process/child_process.h"
+#include "tools/experiment/fingerprint.h"
 
 namespace atc {
 namespace {
@@ -49,30 +50,25 @@ CellRunner::CellRunner(const ExperimentSpec& spec, std::string out_dir, int jobs
 std::string CellRunner::cell_dir(const Cell& cell) const { return out_dir_ + "/cells/" + cell.name(); }
 
 std::string CellRunner::fingerprint(const Cell& cell) const {
-  nlohmann::ordered_json j;
-  j["cell"] = {cell.scenario, cell.density, cell.profile, cell.policy};
-  j["simulations"] = spec_.simulations;
-  j["seed"] = spec_.seed;
-  j["runtime"] = spec_.runtime == Runtime::kDistributed ? "distributed" : "in-process";
-  if (is_learned(cell.policy)) {
-    j["model"] = model_id_;
-    const auto& d = spec_.policy_options.doda;
-    j["doda"] = {d.dropout_passes, d.disturbed_states, d.dropout_p, d.noise_amplitude};
-    // Only where not the paper's reading, so that cells made before the
-    // option keep their fingerprint.
-    if (d.action != doda::ActionRule::kSample) j["doda_action"] = doda::rule_name(d.action);
-    if (d.vote != doda::VoteRule::kHard) j["doda_vote"] = doda::rule_name(d.vote);
-  }
-  j["trajectories"] = spec_.trajectories;
-  j["isa"] = ATC_ISA_LEVEL;
-  return j.dump();
+  return numbers_fingerprint(spec_, cell, model_id_).dump();
+}
+
+std::string CellRunner::made_otherwise(const Cell& cell) const {
+  const fs::path p = fs::path(cell_dir(cell)) / "cell.json";
+  if (!fs::exists(p)) return "";
+  const nlohmann::json j = nlohmann::json::parse(read_file(p.string()), nullptr, false);
+  if (j.is_discarded()) return "cell.json: unreadable";
+  return fingerprint_differences(j.value("fingerprint", ""), numbers_fingerprint(spec_, cell, model_id_));
 }
 
 std::optional<CellRecord> CellRunner::finished(const Cell& cell) const {
   const fs::path p = fs::path(cell_dir(cell)) / "cell.json";
   if (!fs::exists(p)) return std::nullopt;
   const nlohmann::json j = nlohmann::json::parse(read_file(p.string()), nullptr, false);
-  if (j.is_discarded() || j.value("fingerprint", "") != fingerprint(cell)) return std::nullopt;
+  if (j.is_discarded() ||
+      !fingerprint_differences(j.value("fingerprint", ""), numbers_fingerprint(spec_, cell, model_id_)).empty()) {
+    return std::nullopt;
+  }
   CellRecord r;
   r.cell = cell;
   r.policy_details = j.value("policy_details", "");
@@ -97,6 +93,7 @@ std::optional<CellRecord> CellRunner::run(const Cell& cell, ProgressBar& bar) {
   CellRecord r = record_from_outputs(cell);
   nlohmann::ordered_json j;
   j["fingerprint"] = fingerprint(cell);
+  j["made_with"] = made_with();
   j["policy_details"] = r.policy_details;
   j["surveillance"] = r.surveillance;
   j["seeds"] = r.seeds;

@@ -3,8 +3,8 @@
 /// Running the cells of an experiment. A cell's directory holds the usual
 /// run outputs (simulations.csv, aircraft.csv, the violation log, summary)
 /// and, written last, cell.json: the per-simulation figures and the cell's
-/// fingerprint (cell, simulations, seeds, runtime, model and DODA settings,
-/// build ISA). A cell whose cell.json matches is finished and never rerun;
+/// fingerprint (what changes its numbers, fingerprint.h) and what it was
+/// made with. A cell whose cell.json matches is finished and never rerun;
 /// an interrupted cell left no cell.json, so it runs again from the start.
 /// Every file is written atomically: nothing is ever half-written.
 
@@ -44,6 +44,10 @@ class CellRunner final {
 
   /// The record of a finished cell, if its directory holds one that matches.
   std::optional<CellRecord> finished(const Cell& cell) const;
+
+  /// "" unless the directory holds a finished cell whose numbers were made
+  /// otherwise (another ISA level, model, revision ...): then what differs.
+  std::string made_otherwise(const Cell& cell) const;
 
   std::string cell_dir(const Cell& cell) const;
 

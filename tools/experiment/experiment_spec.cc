@@ -8,6 +8,7 @@
 #include "airspace_sim/scenario/density.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/scenario/yaml_reader.h"
+#include "airspace_sim/util/data_dir.h"
 
 namespace atc {
 namespace {
@@ -49,7 +50,7 @@ std::vector<Cell> ExperimentSpec::cells() const {
 
 std::string profile_path(const std::string& profile) {
   if (profile.find('/') != std::string::npos || profile.ends_with(".xml")) return profile;
-  return std::string(ATC_SOURCE_DIR) + "/deploy/qos/" + profile + ".xml";
+  return data_path(DataItem::kQosProfiles) + "/" + profile + ".xml";
 }
 
 ExperimentSpec load_experiment(const std::string& path) {

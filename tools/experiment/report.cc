@@ -15,6 +15,7 @@
 #include "airspace_sim/util/format.h"
 #include "doda/catalog/policy_catalog.h"
 #include "idl/wire/qos_profile.h"
+#include "airspace_sim/util/data_dir.h"
 
 namespace atc {
 namespace {
@@ -229,7 +230,7 @@ void write_report(const ExperimentSpec& spec, const std::vector<CellRecord>& cel
 
 bool render_plots(const std::string& out_dir) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
-  const std::string dir = std::string(ATC_SOURCE_DIR) + "/tools/experiment/plots";
+  const std::string dir = data_path(DataItem::kPlots);
   const auto cells = cells_on_disk(out_dir);
   bool ok = true;
   for (const auto& e : fs::directory_iterator(out_dir + "/plots")) {

@@ -8,12 +8,16 @@
 #include <iostream>
 #include <thread>
 
+#include "airspace_sim/cli/data_dir_option.h"
 #include "airspace_sim/episode/episode.h"
 #include "airspace_sim/results/run_outputs.h"
 #include "airspace_sim/cli/options.h"
+#include "airspace_sim/results/bluesky_export.h"
 #include "airspace_sim/scenario/overrides.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/scenario/scenario_file.h"
+#include "airspace_sim/traffic/spawn_schedule.h"
+#include "airspace_sim/util/atomic_file.h"
 #include "airspace_sim/util/display_path.h"
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/parallel_for.h"
@@ -36,6 +40,7 @@ struct Options {
   std::string qos;  // resolved QoS profile: its state-reader properties set the surveillance model
   bool record_tracks = false;
   bool quiet = false;
+  std::string export_scn;  // write the first simulation's traffic as a BlueSky scenario
 };
 
 int run(const Options& opt, std::atomic<bool>& stop) {
@@ -43,6 +48,7 @@ int run(const Options& opt, std::atomic<bool>& stop) {
   atc::check_seed_span(opt.seed, opt.simulations);
   const auto sector = std::make_shared<const atc::Sector>(
       atc::apply_overrides(atc::load_scenario(opt.scenario.scenario), opt.scenario.overrides));
+  for (const std::string& note : sector->scenario().import_notes) std::cerr << "atc_run: " << note << "\n";
   const atc::PolicyBundle policy = atc::make_policy(opt.policy);
   const atc::PolicyFactory& factory = policy.factory;
 
@@ -54,6 +60,16 @@ int run(const Options& opt, std::atomic<bool>& stop) {
                           atc::describe(config.surveillance) + " (QoS " + atc::display_path(opt.qos) + ")", opt.seed, opt.simulations};
 
   atc::prepare_output_dir(opt.out_dir, "--out");  // before the simulations, not after them
+  if (!opt.export_scn.empty()) {
+    // The traffic is a function of (scenario, seed): known before anything flies.
+    const std::vector<atc::SpawnEvent> traffic = atc::make_spawn_schedule(sector->scenario(), opt.seed);
+    const std::string comment = "BlueSky scenario written by atc_run: scenario " + sector->scenario().name + " (" +
+                                atc::display_path(sector->scenario().source) + "), simulation 0 (seed " +
+                                std::to_string(opt.seed) + ")";
+    atc::write_file_atomically(opt.export_scn, atc::export_bluesky_scn(*sector, traffic, comment));
+    std::cerr << "atc_run: wrote the traffic of simulation 0 (seed " << opt.seed << "), " << traffic.size()
+              << " aircraft on " << sector->routes().size() << " routes, to " << opt.export_scn << "\n";
+  }
   std::vector<atc::SimulationResult> results(static_cast<std::size_t>(opt.simulations));
   std::vector<std::string> errors(results.size());
   std::atomic<int> done{0};
@@ -114,6 +130,10 @@ int main(int argc, char** argv) {
                                    atc::wire::kQosEnvVar + " or deploy/qos/clean.xml)");
   app.add_flag("--record-tracks", opt.record_tracks, "Also write tracks.csv (positions every step)");
   app.add_flag("--quiet", opt.quiet, "No progress bar");
+  app.add_option("--export-scn", opt.export_scn,
+                 "Also write the traffic of the first simulation (creation times, routes, speeds) as a BlueSky "
+                 "scenario FILE, to fly the same traffic in BlueSky");
+  atc::add_data_dir_option(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

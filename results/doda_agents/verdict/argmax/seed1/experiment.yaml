@@ -1,0 +1,15 @@
+name: verdict_argmax_seed1
+description: >
+  Issue 20, item 3: DODA and its sub-modules against the plain agent, for the
+  case-A agent of training seed 1, on the unseen cases at default and high
+  density, every pass (and the plain agent) taking its action by "argmax".
+cases: [B, C, D]
+densities: [default, high]
+profiles: [clean]
+policies: [baseline, do, da, da+do]
+simulations: 100
+seed: 1
+reference: baseline
+trajectories: false
+model: doda/models/d2mav_a_case_a.model
+doda: {action: argmax}
