@@ -54,6 +54,10 @@ target_link_libraries(atc_runtime_unit_tests PRIVATE atc_supervisor atc_agent at
 set_target_properties(atc_runtime_unit_tests PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/isolate_exec.sh)
 gtest_discover_tests(atc_runtime_unit_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(atc_unit_tests DISCOVERY_TIMEOUT 60)
+# The narrow-product kernel's tiles stay in vector registers at this ISA level.
+add_test(NAME doda.kernel_no_spills COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doda/kernel_spills_test.sh
+         ${CMAKE_BUILD_TYPE} $<TARGET_OBJECTS:atc_doda> COMMAND_EXPAND_LISTS)
+set_tests_properties(doda.kernel_no_spills PROPERTIES SKIP_RETURN_CODE 77)
 
 # Command-line behaviour of the executables, as a user meets it.
 add_test(NAME cli.runner_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runner_bad_input_test.sh
@@ -96,7 +100,7 @@ set_tests_properties(lan.netns PROPERTIES TIMEOUT 300 LABELS runtime SKIP_RETURN
 add_test(NAME runtime.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/soak_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(runtime.soak PROPERTIES TIMEOUT 400 LABELS runtime SKIP_RETURN_CODE 77)
 # Runs across that LAN with real launchers and faults: root only.
-foreach(_t three_hosts launcher_killed packet_loss partition)
+foreach(_t three_hosts launcher_killed packet_loss partition secure)
   add_test(NAME lan.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/lan_${_t}_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(lan.${_t} PROPERTIES TIMEOUT 600 LABELS runtime SKIP_RETURN_CODE 77)
 endforeach()

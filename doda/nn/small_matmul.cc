@@ -31,7 +31,7 @@ template <int kRows, int kCols>
 void tile(const float* w, int rows, int inner, const float* x, float* y) {
   static_assert(live_registers(kRows, kCols) <= isa::kVectorRegisters, "tile does not fit the register file");
   // Fully unrolled, so that the compiler keeps acc and wv in registers
-  // (without it GCC 12 left the v3 accumulators on the stack).
+  // (without it GCC 12 kept some tiles' accumulators on the stack).
   Vec acc[kRows][kCols];
 #pragma GCC unroll 16
   for (int r = 0; r < kRows; ++r) {
