@@ -9,7 +9,10 @@
 // wrote them); all must have flown the same cells on the same seeds.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdlib>
+#include <map>
+#include <tuple>
 #include <filesystem>
 #include <iostream>
 
@@ -43,7 +46,19 @@ std::string gain_cell(const atc::PairedComparison& c) {
   return fmt("%+.2f ± %.2f%s", c.mean_difference, c.ci95_half_width, significant(c) ? " *" : "");
 }
 
-void write_pool(const std::vector<atc::study::PooledGain>& gains, const std::string& out) {
+// The paper's order of the DODA variants; other policies after them, by name.
+int policy_rank(const std::string& p) {
+  const std::vector<std::string> order{"do", "da", "da+do"};
+  const auto it = std::find(order.begin(), order.end(), p);
+  return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
+}
+
+void write_pool(std::vector<atc::study::PooledGain> gains, const std::string& out) {
+  // Tables by density and surveillance, rows by case, then policy.
+  std::stable_sort(gains.begin(), gains.end(), [](const auto& a, const auto& b) {
+    return std::make_tuple(a.density, a.surveillance, a.scenario, policy_rank(a.policy), a.policy) <
+           std::make_tuple(b.density, b.surveillance, b.scenario, policy_rank(b.policy), b.policy);
+  });
   std::string csv = "case,density,surveillance,policy,reference,agent,n,mean_difference,ci95,t_p_value,wilcoxon_p_value,"
                     "significant_5pct\n";
   const auto row = [&](const atc::study::PooledGain& g, const std::string& who, const atc::PairedComparison& c) {
