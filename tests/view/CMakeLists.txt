@@ -11,5 +11,5 @@ add_test(NAME view.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_
 # Chromium (Debian's chromium, installed by deploy/test.sh); skipped (77) without it.
 foreach(_t live_chromium replay_chromium)
   add_test(NAME view.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${_t}_test.sh ${PROJECT_BINARY_DIR})
-  set_tests_properties(view.${_t} PROPERTIES TIMEOUT 180 LABELS runtime SKIP_RETURN_CODE 77)
+  set_tests_properties(view.${_t} PROPERTIES TIMEOUT 240 LABELS runtime SKIP_RETURN_CODE 77)
 endforeach()

@@ -8,6 +8,7 @@ standard library is enough) and runs steps on one page:
   shot:FILE      a PNG screenshot of the page
   canvas:FILE    the PNG data URL that atcView.snapshot() returns, into FILE
   waitfile:PATH  until PATH exists (another process says it is done)
+  waitgone:PID   until process PID has ended (a zombie counts as ended)
   eval:EXPR      prints the JSON value of EXPR on stdout
 
   cdp.py --chromium chromium --url http://127.0.0.1:8080/ --timeout 30 \
@@ -118,6 +119,14 @@ class Browser:
         shutil.rmtree(self.profile, ignore_errors=True)
 
 
+def ended(pid):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] in ("Z", "X")
+    except FileNotFoundError:
+        return True
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--chromium", default="chromium")
@@ -132,10 +141,15 @@ def main():
         b.attach()
         for step in a.steps:
             kind, _, arg = step.partition(":")
-            if kind in ("wait", "trywait", "waitfile"):
+            if kind in ("wait", "trywait", "waitfile", "waitgone"):
                 deadline = time.monotonic() + a.timeout
                 while True:
-                    done = os.path.exists(arg) if kind == "waitfile" else bool(b.evaluate(arg, loading_ok=True))
+                    if kind == "waitfile":
+                        done = os.path.exists(arg)
+                    elif kind == "waitgone":
+                        done = ended(int(arg))
+                    else:
+                        done = bool(b.evaluate(arg, loading_ok=True))
                     if done:
                         break
                     if time.monotonic() > deadline:
@@ -156,7 +170,7 @@ def main():
                 print(json.dumps(b.evaluate(arg)))
                 sys.stdout.flush()
             else:
-                raise RuntimeError(f"unknown step '{step}' (wait, trywait, shot, canvas, waitfile, eval)")
+                raise RuntimeError(f"unknown step '{step}' (wait, trywait, shot, canvas, waitfile, waitgone, eval)")
         return 0
     except Exception as e:
         print(f"cdp: {e}", file=sys.stderr)

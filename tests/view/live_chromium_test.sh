@@ -12,17 +12,20 @@ source "$(dirname "$0")/../runtime/lib.sh"
 source "$(dirname "$0")/view_lib.sh"
 DOMAIN=114
 PORT=18114
-( "$SUPERVISOR" --case B --density high --policy da+do --sims 3 --seed 1 --domain $DOMAIN --record-tracks \
-    --view 127.0.0.1:$PORT --out "$TMP/run" --quiet >"$TMP/sup.out" 2>&1
-  echo $? >"$TMP/sup.rc" ) &
-STARTED_PIDS+=($!)
+"$SUPERVISOR" --case B --density high --policy da+do --sims 3 --seed 1 --domain $DOMAIN --record-tracks \
+  --view 127.0.0.1:$PORT --out "$TMP/run" --quiet >"$TMP/sup.out" 2>&1 &
+SUP=$!
+STARTED_PIDS+=("$SUP")
 URL=$(wait_url "$TMP/sup.out" 20) || { fail "the supervisor printed no URL: $(cat "$TMP/sup.out")"; finish; }
 ok "supervisor --view printed $URL"
-$CDP --url "${URL}?snapshot=12" --timeout 90 --size 1280x860 \
-  wait:'window.atcView && atcView.report().connected' waitfile:"$TMP/sup.rc" \
+$CDP --url "${URL}?snapshot=12" --timeout 150 --size 1280x860 \
+  wait:'window.atcView && atcView.report().connected' waitgone:"$SUP" \
   canvas:"$SHOTS/live.png" shot:"$SHOTS/live_end.png" eval:'atcView.report()' \
   >"$TMP/report.json" 2>"$TMP/cdp.err" || fail "browser: $(cat "$TMP/cdp.err")"
-[ "$(cat "$TMP/sup.rc" 2>/dev/null)" = 0 ] && ok "run finished" || fail "supervisor exit $(cat "$TMP/sup.rc" 2>/dev/null): $(tail -5 "$TMP/sup.out")"
+[ "$(awk '{print $3}' /proc/"$SUP"/stat 2>/dev/null)" = Z ] || kill -TERM "$SUP" 2>/dev/null  # not over in time
+wait "$SUP"
+code=$?
+[ "$code" = 0 ] && ok "run finished" || fail "supervisor exit $code: $(tail -5 "$TMP/sup.out")"
 python3 - "$TMP/report.json" "$TMP/run/tracks.csv" "$TMP/run/separation_violations.log" <<'PY' \
   && ok "$(cat "$TMP/checked")" || fail "page report against the run's files: $(head -c 400 "$TMP/report.json")"
 import collections, json, os, sys

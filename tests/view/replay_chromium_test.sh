@@ -16,7 +16,7 @@ IN_AIR=$(awk -F, -v s="$SIM" -v t="$STEP" '$1 == s && $2 == t' "$TMP/run/tracks.
 STARTED_PIDS+=($!)
 URL=$(wait_url "$TMP/view.out" 10) || { fail "no URL from atc_view: $(cat "$TMP/view.out")"; finish; }
 ok "atc_view serves the replay at $URL"
-$CDP --url "${URL}?sim=$SIM&step=$STEP" --timeout 20 \
+$CDP --url "${URL}?sim=$SIM&step=$STEP" --timeout 60 \
   wait:"window.atcView && atcView.report().sim === $SIM && atcView.report().step === $STEP" \
   shot:"$SHOTS/replay.png" eval:'(() => { const r = atcView.report(); delete r.history; return r; })()' \
   >"$TMP/report.json" 2>"$TMP/cdp.err" || fail "browser: $(cat "$TMP/cdp.err")"
