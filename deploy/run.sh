@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up (packages, configure, build) and runs the main job: a distributed
-# simulation on this host (deploy/runs/main.toml: case B, DA+DO, the shipped
-# model, 5 simulations, one aircraft_agent process per aircraft). Prints
+# simulation on this host (deploy/runs/main.toml: case B, DA+DO, the best
+# shipped agent (case-A agent of seed 2), 5 simulations, one aircraft_agent process per aircraft). Prints
 # progress, the score table and where the results and logs are. Extra
 # arguments go to the supervisor (e.g. --sims 20, --qos deploy/qos/noisy.xml).
 # --view [ADDR:]PORT: watch it in a browser, then replay it (below).
@@ -30,6 +30,8 @@ while [ $# -gt 0 ]; do
     *) args+=("$1"); shift ;;
   esac
 done
+model=$(sed -n 's/^model = "\(.*\)"/\1/p' deploy/runs/main.toml)
+echo "run.sh: flying ${model:-the default model} (the best learned agent shipped, see deploy/runs/main.toml)"
 [ -n "$VIEW" ] || exec "$BUILD_DIR/supervisor/supervisor" --config deploy/runs/main.toml "${args[@]}"
 code=0
 "$BUILD_DIR/supervisor/supervisor" --config deploy/runs/main.toml --view "$VIEW" --record-tracks "${args[@]}" || code=$?

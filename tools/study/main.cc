@@ -106,10 +106,13 @@ void write_sweep(const std::string& param, const std::vector<LabelledCells>& poi
   std::vector<std::string> series;  // "B default"
   std::map<std::string, std::string> data;  // series -> gnuplot data lines
   std::string rows;
+  double lo = 0.0, hi = 0.0;  // of the values: a span of 10x or more gets a log axis
   for (const LabelledCells& p : points) {
     char* end = nullptr;
     const double value = std::strtod(p.label.c_str(), &end);
     if (*end != '\0') throw std::invalid_argument("sweep value '" + p.label + "' is not a number");
+    lo = (&p == &points.front()) ? value : std::min(lo, value);
+    hi = (&p == &points.front()) ? value : std::max(hi, value);
     rows += "| " + p.label + " |";
     const auto gains = atc::study::pool_gains({p}, reference);
     for (const auto& g : gains) {
@@ -138,7 +141,9 @@ void write_sweep(const std::string& param, const std::vector<LabelledCells>& poi
   std::string gp = "set terminal pngcairo size 800,500\nset output '" + stem + ".png'\nset xlabel '" + param +
                    "'\nset ylabel 'score gain over " + reference + " (aircraft)'\nset title '" + policy +
                    " gain, 95% CI'\nset grid\nset key outside right\nset offsets graph 0.05, graph 0.05, 0, 0\n"
-                   "set arrow from graph 0, first 0 to graph 1, first 0 nohead dt 2\nplot ";
+                   "set arrow from graph 0, first 0 to graph 1, first 0 nohead dt 2\n" +
+                   std::string(lo > 0.0 && hi >= 10.0 * lo ? "set logscale x\nset offsets graph 0.05, graph 0.05, 0, 0\n" : "") +
+                   "plot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
     gp += std::string(i ? ", " : "") + "'-' using 1:2:3 with yerrorlines title '" + series[i] + "'";
   }
