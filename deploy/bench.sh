@@ -5,6 +5,8 @@
 #            and PyTorch (installs Debian's python3-torch and OpenBLAS)
 #   runtime  in-process vs distributed wall time, round trips, agent RSS,
 #            step time with 10-200 agent processes (several minutes)
+#            (BENCH_SAVE=FILE keeps its step-time rows, default
+#            $BUILD_DIR/runtime_steady.json; BENCH_BASELINE=FILE compares with one)
 #   view     the live viewer's RSS and CPU beside a 200-aircraft run, 10 clients
 #   deploy/bench.sh [core|decision|runtime|view ...]   (default: the first three)
 #   deploy/bench.sh decision --isa x86-64-v3
@@ -87,7 +89,10 @@ for b in "${which[@]}"; do
         bench=$(isa_bench "$level")
         "$bench" --rounds 3
       done ;;
-    runtime) "$BUILD_DIR/supervisor/atc_runtime_bench" --rounds 3 ;;
+    # Both discovery modes side by side (idl/wire/discovery.h); BENCH_BASELINE=FILE
+    # (an earlier run's --save) prints each step-time row beside its former self.
+    runtime) "$BUILD_DIR/supervisor/atc_runtime_bench" --rounds 3 --discovery simple,hub \
+               --save "${BENCH_SAVE:-$BUILD_DIR/runtime_steady.json}" ${BENCH_BASELINE:+--baseline "$BENCH_BASELINE"} ;;
     view) "$BUILD_DIR/tools/view/atc_view_bench" --aircraft 200 --clients 10 ;;
     *) echo "unknown benchmark '$b' (core, decision, runtime, view)" >&2; exit 2 ;;
   esac

@@ -9,11 +9,11 @@
 #   share/doc/atc-doda/          the READMEs and the changelog
 #   lib/systemd/system/          atc-launcher.service
 # Programs find share/atc-doda beside their bin/ (airspace_sim/util/data_dir.h).
-# Debian names the documentation directory after the package.
-set(CMAKE_INSTALL_DOCDIR share/doc/atc-doda CACHE PATH "Documentation directory")
 include(GNUInstallDirs)
 
 set(ATC_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/atc-doda)
+# Debian names the documentation directory after the package, not the project.
+set(ATC_DOC_DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/atc-doda)
 install(TARGETS supervisor airspace_sim aircraft_agent atc_launcher atc_run atc_experiment atc_train atc_soak
                 atc_runtime_bench atc_participant_floor atc_core_bench atc_decision_bench atc_decisiveness
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -30,18 +30,18 @@ install(FILES ${ATC_SHIPPED_MODELS} DESTINATION ${ATC_DATA_DESTINATION}/models)
 install(FILES tools/experiment/plots/bars.gp tools/experiment/plots/trajectory.gp doda/train/plot_learning_curve.gp
         DESTINATION ${ATC_DATA_DESTINATION}/plots)
 install(PROGRAMS doda/bench/torch_reference.py DESTINATION ${ATC_DATA_DESTINATION}/bench)
-install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(FILES deploy/lan/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME README.lan.md)
-install(FILES doda/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME README.doda.md)
-install(FILES airspace_sim/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME README.airspace_sim.md)
-install(FILES results/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME README.results.md)
+install(FILES README.md CHANGELOG.md DESTINATION ${ATC_DOC_DESTINATION})
+install(FILES deploy/lan/README.md DESTINATION ${ATC_DOC_DESTINATION} RENAME README.lan.md)
+install(FILES doda/README.md DESTINATION ${ATC_DOC_DESTINATION} RENAME README.doda.md)
+install(FILES airspace_sim/README.md DESTINATION ${ATC_DOC_DESTINATION} RENAME README.airspace_sim.md)
+install(FILES results/README.md DESTINATION ${ATC_DOC_DESTINATION} RENAME README.results.md)
 
 # The launcher's unit names the programs where this install puts them: the
 # prefix is known only at install time (CPack installs under /usr).
 install(CODE "
   set(ATC_BINDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
   set(ATC_DATADIR \"\${CMAKE_INSTALL_PREFIX}/${ATC_DATA_DESTINATION}\")
-  set(ATC_DOCDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DOCDIR}\")
+  set(ATC_DOCDIR \"\${CMAKE_INSTALL_PREFIX}/${ATC_DOC_DESTINATION}\")
   configure_file(${PROJECT_SOURCE_DIR}/deploy/lan/atc-launcher.service.in
                  ${PROJECT_BINARY_DIR}/atc-launcher.service @ONLY)
   file(INSTALL ${PROJECT_BINARY_DIR}/atc-launcher.service

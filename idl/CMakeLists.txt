@@ -38,6 +38,7 @@ set_target_properties(atc_msg PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # profile, typed readers and writers, sample <-> core-type mapping, checks.
 add_library(atc_wire STATIC
   wire/dds_options.cc
+  wire/discovery.cc
   wire/mapping.cc
   wire/node.cc
   wire/peer_log.cc

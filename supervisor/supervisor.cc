@@ -15,6 +15,7 @@
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/progress_bar.h"
+#include "idl/wire/discovery.h"
 #include "idl/wire/node.h"
 #include "idl/wire/port_mapping.h"
 #include "idl/wire/qos_profile.h"
@@ -62,6 +63,10 @@ class Supervisor {
     const int agents_here = o_.hosts > 0 ? 0 : static_cast<int>(make_spawn_schedule(sector_->scenario(), o_.seed).size());
     ports_ = wire::choose_port_mapping(2 + agents_here + 2);
     log("DDS ports: " + wire::describe(ports_));
+    // ATC_DDS_DISCOVERY=hub: the supervisor is the discovery server of a run
+    // whose processes all start here (discovery.h; not with DDS-Security).
+    log("DDS discovery: " +
+        wire::describe_discovery(wire::choose_discovery(o_.hosts == 0 && o_.sim_host.empty() && o_.keystore.empty())));
     // --view: the live view, a child stopped when the run ends (view_child.h);
     // started after the port mapping is chosen, which it inherits.
     std::unique_ptr<ChildProcess> viewer;

@@ -40,9 +40,11 @@ target_link_libraries(atc_unit_tests PRIVATE atc_wire)
 # Unit tests of the runtime's parts (DDS types; real participants only in
 # the participant-id and sweep-size tests, each on its own domain).
 add_executable(atc_runtime_unit_tests
+  runtime/discovery_test.cc
   runtime/event_loop_test.cc
   runtime/inbox_test.cc
   runtime/node_ids_test.cc
+  runtime/launch_args_test.cc
   runtime/security_test.cc
   runtime/sweep_size_test.cc
   runtime/supervisor_parts_test.cc

@@ -24,7 +24,7 @@ set -euo pipefail
 usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "make_keystore: $*" >&2; exit 2; }
 
-OUT=""; REVOKE=""; AIRCRAFT=100; HOSTS=""; PROTECTION=SIGN; DAYS=365; AGENT_DAYS=30; FORCE=0; EXTRA=""
+OUT=""; REVOKE=""; AIRCRAFT=100; HOSTS=""; PROTECTION=ENCRYPT; DAYS=365; AGENT_DAYS=30; FORCE=0; EXTRA=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT=${2:?--out needs a directory}; shift 2 ;;

@@ -1,4 +1,5 @@
 #include "idl/wire/node.h"
+#include "idl/wire/discovery.h"
 #include "idl/wire/port_mapping.h"
 
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
@@ -79,6 +80,7 @@ Node::Node(const NodeOptions& options) : options_(options) {
   wire.builtin.mutation_tries = 0;
   const PortMapping ports_mapping = current_port_mapping();  // port_mapping.h: standard unless a run needs more
   apply_port_mapping(ports_mapping, qos);
+  apply_discovery(options.domain_id, options.participant_id, qos);  // discovery.h: simple, or the supervisor's hub
   check_identity(options.security);  // a wrong file would fail creation without a word
   apply_security(options.security, qos);
   if (options.adjust_participant) options.adjust_participant(qos);

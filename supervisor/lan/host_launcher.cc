@@ -19,6 +19,7 @@
 #include "idl/wire/reader_events.h"
 #include "supervisor/process/child_process.h"
 #include "supervisor/process/event_loop.h"
+#include "supervisor/lan/launch_args.h"
 #include "supervisor/lan/launch_client.h"
 
 namespace atc {
@@ -171,23 +172,23 @@ class Launcher {
       publish(r, msg::REFUSED, nullptr, fmt("at capacity (%d processes)", o_.capacity));
       return;
     }
-    std::vector<std::string> argv{r.program() == msg::AIRSPACE_SIM ? sim_binary_ : agent_binary_};
-    for (std::size_t i = 0; i < r.args().size(); ++i) {
-      const std::string a = r.args()[i].to_string();
-      if (a == "--secure" || a.starts_with("--secure=")) {  // this host's keystore, or none
-        i += a == "--secure" ? 1 : 0;
-        continue;
-      }
-      argv.push_back(a);
-      // This host's profile and domain, whatever the supervisor's are.
-      if ((a == "--qos" || a == "--domain") && i + 1 < r.args().size()) {
-        argv.push_back(a == "--qos" ? o_.qos : std::to_string(o_.domain));
-        ++i;
-      }
+    // The request's arguments through the allow-list, with this host's
+    // profile, domain and keystore, and output files in its run directory.
+    const fs::path dir = fs::path(o_.log_dir) / fmt("run_%llu", static_cast<unsigned long long>(r.run_id()));
+    std::vector<std::string> asked;
+    for (const auto& a : r.args()) asked.push_back(a.to_string());
+    std::vector<std::string> vetted;
+    const LaunchArgPolicy policy{o_.qos, o_.domain, o_.keystore, dir, {o_.allowed_dirs.begin(), o_.allowed_dirs.end()}};
+    if (const std::string why = vet_launch_args(asked, policy, vetted); !why.empty()) {
+      ++refused_args_;
+      log(fmt("refused a request for run %llu, key %u (%ld refused so far): %s", static_cast<unsigned long long>(r.run_id()),
+              r.process_key(), refused_args_, why.c_str()));
+      publish(r, msg::REFUSED, nullptr, why);
+      return;
     }
-    if (!o_.keystore.empty()) argv.insert(argv.end(), {"--secure", o_.keystore});
+    std::vector<std::string> argv{r.program() == msg::AIRSPACE_SIM ? sim_binary_ : agent_binary_};
+    argv.insert(argv.end(), vetted.begin(), vetted.end());
     try {
-      const fs::path dir = fs::path(o_.log_dir) / fmt("run_%llu", static_cast<unsigned long long>(r.run_id()));
       fs::create_directories(dir);
       Child c{r.run_id(), r.incarnation(), std::make_unique<ChildProcess>(argv, (dir / name).string())};
       log(fmt("started %s for run %llu, key %u.%u (pid %d)", r.program() == msg::AIRSPACE_SIM ? "airspace_sim" : "aircraft_agent",
@@ -229,6 +230,7 @@ class Launcher {
   std::string sim_binary_, agent_binary_;
   std::uint64_t incarnation_ = 0;
   std::uint64_t announce_seq_ = 0;
+  long refused_args_ = 0;  // requests refused for their arguments
   wire::Writer<msg::HostAnnounce> announce_;
   wire::Writer<msg::LaunchStatus> status_;
   wire::Reader<msg::LaunchRequest> requests_;

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <string>
+#include <vector>
 
 namespace atc {
 
@@ -21,6 +22,7 @@ struct LauncherOptions {
   std::string qos;        // this host's profile (resolved path)
   std::string keystore;            // --secure: DDS-Security keystore (empty: plain DDS)
   std::string log_dir;    // processes' output goes to files here
+  std::vector<std::string> allowed_dirs;  // model and scenario directories a request may name (launch_args.h)
   double orphan_grace_s = 60.0;  // stop a gone supervisor's processes after this
   std::string sim_binary;    // default: this build's
   std::string agent_binary;

@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   atc::wire::add_qos_option(app, qos, std::string("QoS profile of this host (default $") + atc::wire::kQosEnvVar +
                                    " or deploy/qos/clean.xml)");
   atc::wire::add_secure_option(app, o.keystore, "DDS-Security keystore of this host (its processes use it too)");
+  app.add_option("--allow-dir", o.allowed_dirs,
+                 "A directory whose model and scenario files requests may name (repeatable; default: none, "
+                 "only the shipped cases and the default model)");
   bool insecure = false;
   atc::wire::add_insecure_flag(app, insecure);
   std::string lan_warning;  // a launcher is on a LAN: secure unless --insecure is said

@@ -12,10 +12,13 @@
     </General>
     <Discovery>
       <!-- Ports of its own choosing, announced in its discovery data: the
-           standard ids' ports belong to the run's participants. Its
-           announcements go to ids 0..MaxAutoParticipantIndex at the peer. -->
+           standard ids' ports belong to the run's participants. It
+           announces itself to the peer's ids below MaxAutoParticipantIndex
+           (0 and 1), every second: the run's participants do not know its
+           ports, so until its next announcement they cannot answer. -->
       <ParticipantIndex>none</ParticipantIndex>
-      <MaxAutoParticipantIndex>1</MaxAutoParticipantIndex>
+      <MaxAutoParticipantIndex>2</MaxAutoParticipantIndex>
+      <SPDPInterval>1s</SPDPInterval>
       <Peers><Peer address="127.0.0.1"/></Peers>
     </Discovery>
   </Domain>

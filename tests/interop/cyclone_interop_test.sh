@@ -4,7 +4,7 @@
 # idlc from idl/aircraft_state.idl) reads atc/aircraft_state during a short
 # lockstep run on the standard RTPS ports; every sample it received equals
 # the run's own record of that aircraft at that step (tracks.csv), and it
-# heard every aircraft. Loopback only, in the test's own network namespace.
+# heard every aircraft, most of their track points. Loopback only, in the test's own network namespace.
 source "$(dirname "$0")/../runtime/lib.sh"
 SUB=$2
 CONFIG=$3
@@ -14,7 +14,11 @@ SUB_PID=$!
 STARTED_PIDS+=("$SUB_PID")
 for _ in $(seq 1 100); do grep -q ready "$TMP/cyclone.err" && break; sleep 0.1; done
 grep -q ready "$TMP/cyclone.err" && ok "Cyclone DDS subscriber ready" || { fail "subscriber: $(cat "$TMP/cyclone.err")"; finish; }
-"$SUPERVISOR" --case B --policy hold --aircraft 4 --sims 1 --seed 3 --domain 98 --record-tracks --out "$TMP/run" --quiet \
+# Real time (0.2 s a step): the run's participants learn the subscriber's
+# ports from its announcements, once a second, so a lockstep run of a few
+# seconds would be half over before they answer.
+"$SUPERVISOR" --case B --policy hold --aircraft 4 --sims 1 --seed 3 --domain 98 --realtime --time-scale 60 \
+  --record-tracks --out "$TMP/run" --quiet \
   >"$TMP/sup.out" 2>&1 && ok "run finished" || { fail "supervisor: $(tail -3 "$TMP/sup.out")"; finish; }
 grep -q "DDS ports: RTPS standard" "$TMP/sup.out" && ok "run on the standard ports" || fail "ports: $(grep 'DDS ports' "$TMP/sup.out")"
 wait "$SUB_PID"

@@ -82,7 +82,7 @@ grep -q "started airspace_sim" "$LAN_DIR/launcher_h2.log" && ok "installed airsp
 hosts_used=0
 for k in 1 2 3; do [ "$(lan_keys_on $k | wc -l)" -gt 0 ] && hosts_used=$((hosts_used + 1)); done
 [ "$hosts_used" -ge 2 ] && ok "agents on $hosts_used hosts" || fail "agents on $hosts_used hosts"
-grep -q "DDS ports: RTPS standard" "$TMP/sup.out" && ok "summary: $(grep -o 'DDS ports: RTPS standard[^)]*)' "$TMP/sup.out")" \
+grep -q "DDS ports: RTPS standard" "$TMP/sup.out" && ok "summary: $(grep -o 'DDS ports: RTPS standard[^)]*)' "$TMP/sup.out" | head -1)" \
   || fail "summary states no standard ports"
 cmp -s <(body "$TMP/run/aircraft.csv") <(body "$TMP/inproc/aircraft.csv") && ok "equals the in-process run" \
   || fail "result differs from the in-process run"

@@ -11,7 +11,8 @@ lan_supervisor --sim-host h2 --host-timeout 120 --realtime --time-scale 20 --cas
   --interarrival 60:90 --sims 1 --seed 9 --agent-traces --out "$TMP/run" --quiet >"$TMP/sup.out" 2>&1 &
 SUP=$!
 STARTED_PIDS+=("$SUP")
-trace() { printf '%s/run/logs/sim_0000_aircraft_%03d.0.trace.csv' "$TMP" "$1"; }
+# In the run directory of the launcher that ran it (launch_args.h).
+trace() { local f; f=$(printf 'sim_0000_aircraft_%03d.0.trace.csv' "$1"); ls "$LAN_DIR"/hosts/h*/run_*/"$f" 2>/dev/null | head -1; }
 lines() { [ -f "$(trace "$1")" ] && echo $(($(wc -l <"$(trace "$1")") - 1)) || echo 0; }
 victim=""
 for _ in $(seq 1 600); do

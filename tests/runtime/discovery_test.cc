@@ -1,0 +1,128 @@
+// One-host discovery (idl/wire/discovery.h): $ATC_DDS_DISCOVERY resolved by
+// the supervisor, the server and client QoS it gives, and a real hub with a
+// client whose writer and reader match through it.
+#include <gtest/gtest.h>
+
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "idl/wire/discovery.h"
+#include "idl/wire/node.h"
+#include "idl/wire/port_mapping.h"
+#include "idl/wire/qos_profile.h"
+
+namespace atc {
+namespace {
+
+namespace rtps = eprosima::fastrtps::rtps;
+
+std::string clean_profile() { return std::string(ATC_SOURCE_DIR) + "/deploy/qos/clean.xml"; }
+
+/// Sets $ATC_DDS_DISCOVERY for one test and restores it.
+class DiscoveryEnv {
+ public:
+  explicit DiscoveryEnv(const char* value) {
+    if (const char* v = std::getenv(wire::kDiscoveryEnvVar)) old_ = v;
+    if (value == nullptr) ::unsetenv(wire::kDiscoveryEnvVar);
+    else ::setenv(wire::kDiscoveryEnvVar, value, 1);
+  }
+  ~DiscoveryEnv() {
+    if (old_.empty()) ::unsetenv(wire::kDiscoveryEnvVar);
+    else ::setenv(wire::kDiscoveryEnvVar, old_.c_str(), 1);
+  }
+
+ private:
+  std::string old_;
+};
+
+TEST(Discovery, UnsetOrSimpleKeepsTheProfilesDiscovery) {
+  DiscoveryEnv env(nullptr);
+  EXPECT_EQ(wire::choose_discovery(true), "simple");
+  wire::dds::DomainParticipantQos qos;
+  const auto before = qos.wire_protocol().builtin.discovery_config.discoveryProtocol;
+  wire::apply_discovery(3, 0, qos);
+  EXPECT_EQ(qos.wire_protocol().builtin.discovery_config.discoveryProtocol, before);
+}
+
+TEST(Discovery, HubIsRefusedWhereItCannotServeEveryProcess) {
+  DiscoveryEnv env("hub");
+  EXPECT_EQ(wire::choose_discovery(false), "simple");
+  EXPECT_STREQ(std::getenv(wire::kDiscoveryEnvVar), "simple");
+}
+
+TEST(Discovery, HubPrefixCarriesThePidAsFastDdsPrefixesDo) {
+  DiscoveryEnv env("hub");
+  const std::string v = wire::choose_discovery(true);
+  ASSERT_EQ(v.rfind("hub:", 0), 0u) << v;
+  EXPECT_EQ(std::string(std::getenv(wire::kDiscoveryEnvVar)), v);
+  wire::dds::DomainParticipantQos server;
+  wire::apply_port_mapping(wire::PortMapping::kStandard, server);
+  wire::apply_discovery(3, 0, server);
+  const auto& prefix = server.wire_protocol().prefix.value;
+  const auto pid = static_cast<unsigned>(::getpid());
+  EXPECT_EQ(prefix[4] | (prefix[5] << 8), static_cast<int>(pid & 0xFFFFu));
+  EXPECT_EQ(server.wire_protocol().builtin.discovery_config.discoveryProtocol, rtps::DiscoveryProtocol_t::SERVER);
+  ASSERT_EQ(server.wire_protocol().builtin.metatrafficUnicastLocatorList.size(), 1u);
+  const auto hub_port = server.wire_protocol().port.getUnicastPort(3, 0);
+  EXPECT_EQ(server.wire_protocol().builtin.metatrafficUnicastLocatorList.begin()->port, hub_port);
+
+  wire::dds::DomainParticipantQos client;
+  wire::apply_port_mapping(wire::PortMapping::kStandard, client);
+  wire::apply_discovery(3, -1, client);
+  const auto& config = client.wire_protocol().builtin.discovery_config;
+  EXPECT_EQ(config.discoveryProtocol, rtps::DiscoveryProtocol_t::CLIENT);
+  ASSERT_EQ(config.m_DiscoveryServers.size(), 1u);
+  EXPECT_EQ(config.m_DiscoveryServers.front().guidPrefix, server.wire_protocol().prefix);
+  EXPECT_EQ(config.m_DiscoveryServers.front().metatrafficUnicastLocatorList.begin()->port, hub_port);
+  // A second choice (a supervisor's child that is itself a supervisor) keeps the hub.
+  EXPECT_EQ(wire::choose_discovery(true), v);
+}
+
+TEST(Discovery, MalformedValuesAreNamed) {
+  for (const char* bad : {"bogus", "hub:", "hub:zz.11"}) {
+    DiscoveryEnv env(bad);
+    wire::dds::DomainParticipantQos qos;
+    try {
+      wire::apply_discovery(3, 5, qos);
+      FAIL() << bad << " was accepted";
+    } catch (const wire::WireError& e) {
+      EXPECT_NE(std::string(e.what()).find(wire::kDiscoveryEnvVar), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Discovery, AClientMatchesThroughTheHub) {
+  constexpr int kDomain = 93;
+  DiscoveryEnv env("hub");
+  wire::choose_discovery(true);
+  wire::Node hub({.domain_id = kDomain, .qos_profile = clean_profile(), .name = "hub",
+                  .participant_id = wire::kSupervisorParticipantId});
+  wire::Node client({.domain_id = kDomain, .qos_profile = clean_profile(), .name = "client"});
+  wire::Node other({.domain_id = kDomain, .qos_profile = clean_profile(), .name = "other"});
+  auto writer = client.writer<msg::SimClock>();
+  auto reader = other.reader<msg::SimClock>();
+  wire::dds::PublicationMatchedStatus matched;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  do {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a test waiting on another process's discovery
+    writer.raw()->get_publication_matched_status(matched);
+  } while (matched.current_count == 0 && std::chrono::steady_clock::now() < until);
+  ASSERT_EQ(matched.current_count, 1) << "two clients of the hub did not match";
+  wire::Waiter waiter;
+  waiter.attach(reader);
+  writer.write(msg::SimClock{});
+  std::vector<wire::Received<msg::SimClock>> got;
+  while (got.empty() && std::chrono::steady_clock::now() < until + std::chrono::seconds(5)) {
+    if (waiter.wait(std::chrono::milliseconds(500))) reader.take(got);
+  }
+  EXPECT_EQ(got.size(), 1u) << "the sample did not arrive over the hub's match";
+}
+
+}  // namespace
+}  // namespace atc

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# A secure simulation across three namespace hosts: every launcher, the
+# supervisor and every process the launchers start run with --secure (one
+# keystore, an identity per host and per aircraft); agents run on every host,
+# and the result equals the in-process runner's, as the plain LAN run does
+# (lan.three_hosts). A plain participant on host 3 hears nothing of it.
+source "$(dirname "$0")/lan_lib.sh"
+"$RUNNER" --case B --policy baseline --aircraft 9 --sims 1 --seed 5 --out "$TMP/inproc" --quiet >/dev/null
+export LAN_KEYSTORE=$TMP/keystore
+bash "$(dirname "$0")/../../deploy/security/make_keystore.sh" --out "$LAN_KEYSTORE" --aircraft 9 --hosts h1,h2,h3 >/dev/null 2>&1 \
+  && ok "keystore for 3 hosts and 9 aircraft" || { fail "make_keystore failed"; finish; }
+tag=$(lan_tag s)
+lan_start "$tag" 3 124 peers 97 "$TMP/lan" || { fail "LAN not started"; finish; }
+bash "$LAN_SCRIPT" exec --tag "$tag" --host 3 -- "$BUILD/tests/atc_rogue" --domain 97 --qos "${LAN_PROFILE[3]}" --seconds 15 \
+  >"$TMP/rogue.out" 2>&1 &
+ROG=$!
+STARTED_PIDS+=("$ROG")
+lan_supervisor --sim-host h2 --case B --policy baseline --aircraft 9 --sims 1 --seed 5 --out "$TMP/run" --quiet \
+  >"$TMP/sup.out" 2>&1; code=$?
+[ "$code" -eq 0 ] && ok "secure supervisor finished" || { fail "supervisor exit $code"; tail -3 "$TMP/sup.out"; }
+grep -q "started airspace_sim" "$LAN_DIR/launcher_h2.log" && ok "airspace_sim ran on h2" || fail "no airspace_sim on h2"
+counts=""
+for k in 1 2 3; do counts+=" h$k:$(lan_keys_on $k | wc -l)"; done
+! echo "$counts" | grep -q ':0' && ok "agents on every host ($counts )" || fail "agents per host$counts"
+cmp -s <(body "$TMP/run/aircraft.csv") <(body "$TMP/inproc/aircraft.csv") && ok "secure LAN run equals the in-process run" \
+  || fail "result differs from the in-process run"
+wait "$ROG"
+grep -q "rogue: 0 samples sent, 0 heard" "$TMP/rogue.out" && ok "a participant without certificate on h3 heard nothing" \
+  || fail "rogue: $(tail -2 "$TMP/rogue.out")"
+lan_stop
+[ "$(lan_namespaces_left "$tag")" -eq 0 ] && ok "LAN removed" || fail "namespaces left"
+[ -z "$(leftovers 97)" ] && ok "no process left" || fail "left: $(leftovers 97)"
+finish
