@@ -78,10 +78,6 @@ int main(int argc, char** argv) {
   atc::add_data_dir_option(app);
   if (const std::optional<int> code = atc::parse_command_line(app, argc, argv, "supervisor")) return *code;
   if (!lan_warning.empty()) std::fprintf(stderr, "%s\n", lan_warning.c_str());
-  if (!o.view.empty() && !o.keystore.empty()) {  // a plain participant would not be admitted: an empty page
-    atc::log_line("supervisor", "configuration: --view with --secure: the viewer has no identity in the keystore yet");
-    return 2;
-  }
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: stop every child, write nothing, exit 130
   try {

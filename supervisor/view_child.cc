@@ -56,6 +56,7 @@ std::unique_ptr<ChildProcess> start_viewer(const SupervisorOptions& o) {
   argv.insert(argv.end(), {"--domain", std::to_string(o.domain), "--qos", o.qos, "--policy", o.policy.name, "--time-mode",
                            o.realtime ? fmt("real time x%g", o.time_scale) : "lockstep", "--stats-file",
                            o.out_dir + "/logs/view_stats.json"});
+  if (!o.keystore.empty()) argv.insert(argv.end(), {"--secure", o.keystore});
   return std::make_unique<ChildProcess>(argv, o.out_dir + "/logs/view.log");
 }
 

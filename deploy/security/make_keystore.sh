@@ -148,6 +148,7 @@ role_topics() {  # role -> "publish|subscribe"
     aircraft_agent_*) echo "atc/speed_advisory@aircraft_${1#aircraft_agent_}|atc/radar_sweep" ;;
     launcher_*) echo "atc/host_announce@host_${1#launcher_} atc/launch_status@host_${1#launcher_}|atc/launch_request" ;;
     observer) echo "|atc/aircraft_state atc/sim_clock" ;;
+    atc_view) echo "|atc/radar_sweep atc/separation_event atc/aircraft_lifecycle atc/sim_clock" ;;
     none) echo "|" ;;
     *) die "unknown role $1" ;;
   esac
@@ -196,6 +197,7 @@ EOF
 
 make_enclave supervisor supervisor "$DAYS"
 make_enclave airspace_sim airspace_sim "$DAYS"
+make_enclave atc_view atc_view "$DAYS"  # the live view: reads, publishes nothing
 for ((n = 0; n < AIRCRAFT; ++n)); do make_enclave "aircraft_agent_$n" "aircraft_agent_$n" "$AGENT_DAYS"; done
 IFS=, read -ra hs <<<"$HOSTS"
 for h in "${hs[@]}"; do

@@ -238,8 +238,9 @@ RoleGrants role_grants(const std::string& identity) {
     return {{"atc/host_announce@" + partition, "atc/launch_status@" + partition}, {"atc/launch_request"}};
   }
   if (identity == "observer") return {{}, {"atc/aircraft_state", "atc/sim_clock"}};
+  if (identity == "atc_view") return {{}, {"atc/radar_sweep", "atc/separation_event", "atc/aircraft_lifecycle", "atc/sim_clock"}};
   throw WireError("security: identity '" + identity +
-                  "' names no role (supervisor, airspace_sim, aircraft_agent_N, launcher_HOST, observer)");
+                  "' names no role (supervisor, airspace_sim, aircraft_agent_N, launcher_HOST, observer, atc_view)");
 }
 
 void check_identity(const SecurityConfig& c) {

@@ -8,10 +8,11 @@
 source "$(dirname "$0")/lib.sh"
 MK="bash $(dirname "$0")/../../deploy/security/make_keystore.sh"
 KS=$TMP/ks
+# 2 CAs, supervisor, airspace_sim, atc_view, 2 agents, the extra one: 8 keys
 $MK --out "$KS" --aircraft 2 --extra aircraft_agent_7:none >/dev/null 2>&1 || { fail "make_keystore failed"; finish; }
 bad=$(find "$KS" -name '*key.pem' \( -perm -g=r -o -perm -o=r \) | wc -l)
 keys=$(find "$KS" -name '*key.pem' | wc -l)
-[ "$keys" -eq 7 ] && [ "$bad" -eq 0 ] && [ "$(stat -c %a "$KS/private")" = 700 ] \
+[ "$keys" -eq 8 ] && [ "$bad" -eq 0 ] && [ "$(stat -c %a "$KS/private")" = 700 ] \
   && ok "$keys private keys, all 0600, CA keys in a 0700 directory" || fail "$keys keys, $bad readable by others"
 $MK --out "$KS" >"$TMP/again.out" 2>&1 && fail "overwrote an existing keystore" \
   || { grep -q "not overwritten (give --force" "$TMP/again.out" && ok "refuses to overwrite: $(cat "$TMP/again.out")" || fail "$(cat "$TMP/again.out")"; }

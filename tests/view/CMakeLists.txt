@@ -13,3 +13,7 @@ foreach(_t live_chromium replay_chromium)
   add_test(NAME view.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${_t}_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(view.${_t} PROPERTIES TIMEOUT 240 LABELS runtime SKIP_RETURN_CODE 77)
 endforeach()
+
+# A secure run's live view: the viewer's read-only identity hears it, a plain one does not.
+add_test(NAME view.live_secure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_secure_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(view.live_secure PROPERTIES TIMEOUT 240 LABELS runtime)

@@ -40,6 +40,7 @@ struct Options {
   atc::ScenarioChoice scenario;
   int domain = 0;
   std::string qos;
+  std::string keystore;   // --secure: the identity atc_view of this keystore
   std::string policy;     // shown on the page
   std::string time_mode;  // shown on the page
   std::string web_dir;
@@ -116,7 +117,10 @@ int run(const Options& o, std::atomic<bool>& stop) {
   view::LiveChannel channel(view::hello_message(*sector, label, {}));
   // Declared before the node: they outlive its readers (reader_events.h).
   wire::ReaderEvents events([&loop] { loop.notify(); });
-  wire::Node node({.domain_id = o.domain, .qos_profile = qos, .name = "atc_view"});
+  wire::Node node({.domain_id = o.domain,
+                   .qos_profile = qos,
+                   .name = "atc_view",
+                   .security = {o.keystore, o.keystore.empty() ? std::string() : "atc_view"}});
   view::LiveFeed feed(node, events, sector, [&channel](const view::SceneFrame& f) { channel.publish(f); });
   view::ViewServer server(loop.io(), endpoint, files, channel, limits);
   const int code = serve(loop, server, o, "live view of domain " + std::to_string(o.domain) + ",", [&feed] { feed.drain(); });
@@ -139,6 +143,8 @@ int main(int argc, char** argv) {
   atc::add_scenario_options(app, o.scenario, /*required=*/false);
   atc::wire::add_domain_option(app, o.domain);
   atc::wire::add_qos_option(app, o.qos);
+  atc::wire::add_secure_option(app, o.keystore,
+                               "DDS-Security keystore of a secure run: the viewer joins as its read-only identity atc_view");
   app.add_option("--policy", o.policy, "Policy name shown on the page")->check(label_check());
   app.add_option("--time-mode", o.time_mode, "Time mode shown on the page (lockstep, real time x20)")->check(label_check());
   app.add_option("--web-dir", o.web_dir, "Folder of the page's files (default: web/ beside this program)");
