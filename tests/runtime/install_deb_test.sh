@@ -64,8 +64,10 @@ mkdir -p "$TMP/hide"
 for p in atc_launcher supervisor; do
   cat >"$TMP/hide/$p" <<SH
 #!/bin/sh
-# Runs in netns_lan.sh's private mount namespace: hide the checkout and the build, then the installed program.
-mount -t tmpfs -o size=64k,mode=0555 atc-hidden "$SRC" && mount -t tmpfs -o size=64k,mode=0555 atc-hidden "$BUILD" || exit 97
+# Runs in netns_lan.sh's private mount namespace: hide the build, then the checkout (the
+# build first: when it lies inside the checkout, as deploy/setup.sh makes it, it is
+# gone once the checkout is hidden), then the installed program.
+mount -t tmpfs -o size=64k,mode=0555 atc-hidden "$BUILD" && mount -t tmpfs -o size=64k,mode=0555 atc-hidden "$SRC" || exit 97
 [ -e "$SRC/CMakeLists.txt" ] && exit 98
 unset ATC_DATA_DIR ATC_QOS_PROFILE ATC_DDS_PORTS
 exec "$ROOTDIR/usr/bin/$p" "\$@"
