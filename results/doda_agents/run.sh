@@ -5,19 +5,25 @@
 # Finished cells are kept, so an interrupted run resumes where it stopped.
 #   results/doda_agents/run.sh            # everything
 #   results/doda_agents/run.sh verdict    # or: sensitivity, tables (no simulation)
+#   results/doda_agents/run.sh all --update
+# Cells made elsewhere (another ISA level, model or numerics revision) are
+# never overwritten unless --update is given: atc_experiment then writes
+# them to runs/NAME instead, and the tables here keep the committed cells.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 BUILD_DIR=${BUILD_DIR:-$ROOT/build}
-HERE=$ROOT/results/doda_agents
+HERE=results/doda_agents  # relative: the tables and plot scripts name no machine path
 WHAT=${1:-all}
+UPDATE=()
+case "${2:-}" in "") ;; --update) UPDATE=(--update) ;; *) echo "run.sh: the second argument may only be --update, got '$2'" >&2; exit 2 ;; esac
 case "$WHAT" in all|verdict|sensitivity|tables) ;; *) echo "run.sh: expected all, verdict, sensitivity or tables, got '$WHAT'" >&2; exit 2 ;; esac
 cd "$ROOT"
 run() { "$BUILD_DIR/tools/atc_experiment" --quiet "$@"; }
 if [ "$WHAT" = all ] || [ "$WHAT" = verdict ]; then
-  for f in "$HERE"/verdict/*/seed*/experiment.yaml; do run "$f" --update >/dev/null; done
+  for f in "$HERE"/verdict/*/seed*/experiment.yaml; do run "$f" "${UPDATE[@]}" >/dev/null; done
 fi
 if [ "$WHAT" = all ] || [ "$WHAT" = sensitivity ]; then
-  for f in "$HERE"/sensitivity/*/experiment.yaml; do run "$f" --update >/dev/null; done
+  for f in "$HERE"/sensitivity/*/experiment.yaml; do run "$f" "${UPDATE[@]}" >/dev/null; done
 fi
 for reading in sample argmax; do
   args=()
