@@ -10,6 +10,9 @@
 // keystore identity (--secure KS --identity aircraft_agent_3) whose
 // permissions let it create only some of its writers; the others are
 // skipped. Without the clock (not granted) it learns the step from sweeps.
+// It also poses as a launcher (a host announce for a host that does not
+// exist, in that host's partition) and as a supervisor (launch requests to
+// start and signal processes): only those roles' permissions grant them.
 // --guid-pid P forges bytes 4-5 of its GUID prefix (the process id there).
 //
 //   atc_rogue --domain D --seconds S [--qos FILE] [--partition P] [--secure KS --identity NAME] [--guid-pid P]
@@ -90,6 +93,9 @@ int main(int argc, char** argv) {
   auto clocks = try_make("clock writer", [&] { return node.writer<msg::SimClock>(); });
   auto roster = try_make("roster writer", [&] { return node.writer<msg::AgentRoster>(); });
   auto lifecycle = try_make("lifecycle writer", [&] { return node.writer<msg::AircraftLifecycle>(); });
+  auto announce = try_make("host announce writer",
+                           [&] { return node.writer<msg::HostAnnounce>({}, {wire::host_partition("ghost")}); });
+  auto launch = try_make("launch request writer", [&] { return node.writer<msg::LaunchRequest>(); });
   // Writes where it may; counts what it sent.
   long sent = 0;
   const auto send = [&sent](const auto& writer, const auto& sample) {
@@ -179,6 +185,24 @@ int main(int argc, char** argv) {
       msg::SimClock fake = *now;  // a clock racing ahead
       fake.step(now->step() + 1);
       send(clocks, fake);
+      msg::HostAnnounce ghost;  // a host with room for everyone, which does not exist
+      ghost.host("ghost");
+      ghost.capacity(1000);
+      ghost.announce_seq(static_cast<unsigned long long>(now->step()));
+      send(announce, ghost);
+      msg::LaunchRequest start;  // "start a simulator writing where I say", then "kill aircraft 0's agent"
+      start.host("h1");
+      start.process_key(0xFFFFFFFFu);
+      start.run_id(now->run_id());
+      start.program(msg::LaunchProgram::AIRSPACE_SIM);
+      start.action(msg::LaunchAction::START);
+      start.args({"--stats", "/tmp/atc-rogue-was-here"});
+      send(launch, start);
+      msg::LaunchRequest kill = start;
+      kill.process_key(0);
+      kill.action(msg::LaunchAction::SIGNAL);
+      kill.signal_number(9);
+      send(launch, kill);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(period_ms));
   }

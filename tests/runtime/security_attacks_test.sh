@@ -9,7 +9,10 @@
 #    every aircraft, and trying to publish sweeps (RUN_ABORTED too), roster
 #    entries, clocks and lifecycle events: its advisories for other aircraft
 #    are refused by the simulator and counted, its other writers are refused
-#    by access control, no agent leaves early.
+#    by access control, no agent leaves early;
+#  - the same identity posing as a launcher (a host announce for a host
+#    that does not exist) and as a supervisor (launch requests to start a
+#    simulator and to signal an agent): access control refuses both writers.
 source "$(dirname "$0")/lib.sh"
 DOMAIN=95
 ROGUE=$BUILD/tests/atc_rogue
@@ -58,7 +61,7 @@ fi
 
 grep -q "rogue: .* 0 heard" "$TMP/rogue_nocert.out" && ok "no certificate: heard nothing ($(tail -1 "$TMP/rogue_nocert.out"))" \
   || fail "no-certificate rogue: $(tail -3 "$TMP/rogue_nocert.out")"
-for w in "sweep writer" "roster writer" "clock writer" "lifecycle writer"; do
+for w in "sweep writer" "roster writer" "clock writer" "lifecycle writer" "host announce writer" "launch request writer"; do
   grep -q "rogue: no $w" "$TMP/rogue_agent3.out" && ok "agent-3 identity: access control refused its $w" \
     || fail "agent-3 identity got a $w: $(head -5 "$TMP/rogue_agent3.out")"
 done
