@@ -17,5 +17,15 @@ trap "exit 130" INT
 lan_tag() { echo "t$1$$" | cut -c1-8; }
 # What host K's launcher started: "aircraft.incarnation" keys.
 lan_keys_on() { grep -o 'started aircraft_agent for run [0-9]*, key [0-9]*\.[0-9]*' "$LAN_DIR/launcher_h$1.log" 2>/dev/null | awk '{print $NF}'; }
+# The checks of a 3-host run with the simulator on h2: LABEL, its result
+# directory, the in-process result directory it must equal.
+lan_check_run() {
+  local counts="" k
+  grep -q "started airspace_sim" "$LAN_DIR/launcher_h2.log" && ok "$1: airspace_sim ran on h2" || fail "$1: no airspace_sim on h2"
+  for k in 1 2 3; do counts+=" h$k:$(lan_keys_on $k | wc -l)"; done
+  ! echo "$counts" | grep -q ':0' && ok "$1: agents on every host ($counts )" || fail "$1: agents per host$counts"
+  cmp -s <(body "$2/aircraft.csv") <(body "$3/aircraft.csv") && ok "$1: equals the in-process run" \
+    || fail "$1: result differs from the in-process run"
+}
 # Namespaces of the tag still present (must be none after lan_stop).
 lan_namespaces_left() { ip netns list | grep -c "atc-$1-"; }

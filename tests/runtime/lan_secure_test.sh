@@ -18,12 +18,7 @@ STARTED_PIDS+=("$ROG")
 lan_supervisor --sim-host h2 --case B --policy baseline --aircraft 9 --sims 1 --seed 5 --out "$TMP/run" --quiet \
   >"$TMP/sup.out" 2>&1; code=$?
 [ "$code" -eq 0 ] && ok "secure supervisor finished" || { fail "supervisor exit $code"; tail -3 "$TMP/sup.out"; }
-grep -q "started airspace_sim" "$LAN_DIR/launcher_h2.log" && ok "airspace_sim ran on h2" || fail "no airspace_sim on h2"
-counts=""
-for k in 1 2 3; do counts+=" h$k:$(lan_keys_on $k | wc -l)"; done
-! echo "$counts" | grep -q ':0' && ok "agents on every host ($counts )" || fail "agents per host$counts"
-cmp -s <(body "$TMP/run/aircraft.csv") <(body "$TMP/inproc/aircraft.csv") && ok "secure LAN run equals the in-process run" \
-  || fail "result differs from the in-process run"
+lan_check_run "secure LAN" "$TMP/run" "$TMP/inproc"
 wait "$ROG"
 grep -q "rogue: 0 samples sent, 0 heard" "$TMP/rogue.out" && ok "a participant without certificate on h3 heard nothing" \
   || fail "rogue: $(tail -2 "$TMP/rogue.out")"

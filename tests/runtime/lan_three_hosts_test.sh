@@ -12,12 +12,7 @@ for disc in peers multicast server; do
   lan_supervisor --sim-host h2 --case B --policy baseline --aircraft 9 --sims 1 --seed 5 --out "$TMP/run_$disc" --quiet \
     >"$TMP/sup_$disc.out" 2>&1; code=$?
   [ "$code" -eq 0 ] && ok "$disc: supervisor finished" || { fail "$disc: supervisor exit $code"; tail -3 "$TMP/sup_$disc.out"; }
-  grep -q "started airspace_sim" "$LAN_DIR/launcher_h2.log" && ok "$disc: airspace_sim ran on h2" || fail "$disc: no airspace_sim on h2"
-  counts=""
-  for k in 1 2 3; do counts+=" h$k:$(lan_keys_on $k | wc -l)"; done
-  ! echo "$counts" | grep -q ':0' && ok "$disc: agents on every host ($counts )" || fail "$disc: agents per host$counts"
-  cmp -s <(body "$TMP/run_$disc/aircraft.csv") <(body "$TMP/inproc/aircraft.csv") && ok "$disc: equals the in-process run" \
-    || fail "$disc: result differs from the in-process run"
+  lan_check_run "$disc" "$TMP/run_$disc" "$TMP/inproc"
   lan_stop
   [ "$(lan_namespaces_left "$tag")" -eq 0 ] && ok "$disc: LAN removed" || fail "$disc: namespaces left"
   octet=$((octet + 1))

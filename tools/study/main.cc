@@ -142,7 +142,7 @@ void write_sweep(const std::string& param, const std::vector<LabelledCells>& poi
                    "'\nset ylabel 'score gain over " + reference + " (aircraft)'\nset title '" + policy +
                    " gain, 95% CI'\nset grid\nset key outside right\nset offsets graph 0.05, graph 0.05, 0, 0\n"
                    "set arrow from graph 0, first 0 to graph 1, first 0 nohead dt 2\n" +
-                   std::string(lo > 0.0 && hi >= 10.0 * lo ? "set logscale x\nset offsets graph 0.05, graph 0.05, 0, 0\n" : "") +
+                   std::string(lo > 0.0 && hi >= 10.0 * lo ? "set logscale x\n" : "") +
                    "plot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
     gp += std::string(i ? ", " : "") + "'-' using 1:2:3 with yerrorlines title '" + series[i] + "'";

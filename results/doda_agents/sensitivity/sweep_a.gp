@@ -8,7 +8,6 @@ set key outside right
 set offsets graph 0.05, graph 0.05, 0, 0
 set arrow from graph 0, first 0 to graph 1, first 0 nohead dt 2
 set logscale x
-set offsets graph 0.05, graph 0.05, 0, 0
 plot '-' using 1:2:3 with yerrorlines title 'B default', '-' using 1:2:3 with yerrorlines title 'C default'
 0.01 -0.0200 0.2291
 0.02 0.0800 0.2027
