@@ -71,4 +71,19 @@ sed -i 's/^seed: .*/seed: 50/' "$TMP/seed2/experiment.yaml"
 [ "$code" = 2 ] && grep -q "sweep value 'x' is not a number" "$TMP/bad4.out" && ok "non-numeric sweep value refused" \
   || fail "sweep value: exit $code $(cat "$TMP/bad4.out")"
 [ "$FAILURES" -eq 0 ] && echo "doda study: all checks passed" || echo "doda study: $FAILURES failures"
+# The generalist (item 5): its committed evaluation file, reduced, flies the
+# shipped procedural model; sectors.sh on one sector of each generator seed.
+reduce results/doda_agents/generalist/experiment.yaml "$TMP/generalist"
+"$EXP" "$TMP/generalist/experiment.yaml" --out "$TMP/generalist" --quiet --no-plots >"$TMP/generalist.out" 2>&1 \
+  || fail "generalist: exit $? $(tail -3 "$TMP/generalist.out")"
+grep -q procedural "$TMP/generalist/cells/B_default_clean_baseline/cell.json" 2>/dev/null \
+  && ok "generalist cell flew the procedural model" || fail "generalist cell: $(head -c 400 "$TMP/generalist/cells/B_default_clean_baseline/cell.json" 2>&1)"
+SECTORS_OUT="$TMP/sectors" BUILD_DIR="$BUILD" bash results/doda_agents/generalist/sectors.sh 1 >"$TMP/sectors.out" 2>&1 \
+  || fail "sectors.sh: exit $? $(tail -3 "$TMP/sectors.out")"
+rows=$(awk -F, 'NR > 1' "$TMP/sectors/sectors.csv" 2>/dev/null | wc -l)
+[ "$rows" = 8 ] && ok "sectors.csv: 2 sectors x 4 policies" || fail "sectors.csv has $rows rows"
+grep -q '| seed 77 (new) | generalist |' "$TMP/sectors/sectors.md" && ok "sectors.md has the new-sector rows" || fail "sectors.md: $(cat "$TMP/sectors/sectors.md")"
+SECTORS_OUT="$TMP/sectors" bash results/doda_agents/generalist/sectors.sh 0 >"$TMP/bad5.out" 2>&1; code=$?
+[ "$code" = 2 ] && grep -q "K must be a positive integer" "$TMP/bad5.out" && ok "sectors.sh refuses K = 0" || fail "K = 0: exit $code"
+
 exit $((FAILURES > 0))

@@ -6,7 +6,8 @@
 # agent. Separates "cannot learn the task" (low on trained sectors too) from
 # "does not transfer" (high on trained, low on new ones).
 #   results/doda_agents/generalist/sectors.sh [K]      # default K = 40
-# Writes sectors.csv (one row per sector and policy) and sectors.md.
+# Writes sectors.csv (one row per sector and policy) and sectors.md, here or
+# in $SECTORS_OUT (the CI test's scratch directory).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
 BUILD_DIR=${BUILD_DIR:-$ROOT/build}
@@ -14,12 +15,14 @@ K=${1:-40}
 [[ "$K" =~ ^[1-9][0-9]*$ ]] || { echo "sectors.sh: K must be a positive integer, got '$K'" >&2; exit 2; }
 HERE=results/doda_agents/generalist
 cd "$ROOT"
+OUT=${SECTORS_OUT:-$HERE}
+mkdir -p "$OUT"
 SIMS=5
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 policies=("hold:hold:" "mvp:mvp:" "generalist:baseline:doda/models/procedural_seed1.model"
           "case_a_seed2:baseline:doda/models/case_a_seed2.model")
-out=$HERE/sectors.csv
+out=$OUT/sectors.csv
 echo "generator_seed,sector,policy,mean_score" >"$TMP/rows.csv"
 for gseed in 1 77; do
   for ((i = 0; i < K; ++i)); do
@@ -59,5 +62,5 @@ mv "$TMP/rows.csv" "$out"
         }' "$out"
     done
   done
-} >"$HERE/sectors.md"
-cat "$HERE/sectors.md"
+} >"$OUT/sectors.md"
+cat "$OUT/sectors.md"
