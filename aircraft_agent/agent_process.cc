@@ -13,6 +13,7 @@
 #include "airspace_sim/surveillance/traffic_picture.h"
 #include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
+#include "doda/catalog/policy_options.h"
 #include "idl/wire/mapping.h"
 #include "idl/wire/node.h"
 
@@ -37,12 +38,12 @@ std::vector<std::pair<std::string, std::string>> properties_of(const wire::dds::
 
 class Agent {
  public:
-  Agent(const AgentOptions& o, const std::atomic<bool>& stop)
+  Agent(const AgentOptions& o, const std::atomic<bool>& stop, const AgentPreload& preload)
       : o_(o),
         stop_(stop),
         name_("aircraft_agent " + std::to_string(o.aircraft) + "." + std::to_string(o.incarnation)),
-        sector_(std::make_shared<const Sector>(apply_overrides(load_scenario(o.scenario.scenario), o.scenario.overrides))),
-        policy_bundle_(make_policy(o.policy)),
+        sector_(preload.sector),
+        policy_bundle_(preload.policy),
         policy_(policy_bundle_.factory()),
         node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "aircraft_agent_" + std::to_string(o.aircraft),
                 .id_search_start = o.aircraft,
@@ -242,10 +243,26 @@ class Agent {
 
 }  // namespace
 
-int run_aircraft_agent(const AgentOptions& options, const std::atomic<bool>& stop) {
+std::string preload_key(const ScenarioChoice& scenario, const PolicyOptions& policy) {
+  std::string key;
+  for (const std::string& a : scenario.to_args()) key += a + '\0';
+  for (const std::string& a : policy_args(policy)) key += a + '\0';
+  return key;
+}
+
+AgentPreload load_agent_preload(const ScenarioChoice& scenario, const PolicyOptions& policy) {
+  return {preload_key(scenario, policy),
+          std::make_shared<const Sector>(apply_overrides(load_scenario(scenario.scenario), scenario.overrides)),
+          make_policy(policy)};
+}
+
+int run_aircraft_agent(const AgentOptions& options, const std::atomic<bool>& stop, const AgentPreload* preload) {
+  if (preload != nullptr && preload->key != preload_key(options.scenario, options.policy)) {
+    throw std::invalid_argument("the pre-loaded scenario and policy are not this agent's");
+  }
   // Never destroyed: the process ends through wire::exit_without_goodbye,
   // which must not delete the participant (see there).
-  auto* agent = new Agent(options, stop);
+  auto* agent = new Agent(options, stop, preload != nullptr ? *preload : load_agent_preload(options.scenario, options.policy));
   return agent->run();
 }
 

@@ -9,9 +9,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "airspace_sim/cli/options.h"
+#include "airspace_sim/sector/sector.h"
 #include "doda/catalog/policy_catalog.h"
 
 namespace atc {
@@ -37,8 +39,27 @@ struct AgentOptions {
   std::string trace_path;          // optional CSV: every observation and decision
 };
 
+/// What an agent loads before it creates its participant: its scenario's
+/// sector and its policy (the model's weights). A spawner (spawner.h)
+/// loads it once and every agent forked from it shares the pages.
+struct AgentPreload {
+  std::string key;  // the scenario and policy options it was loaded for (preload_key)
+  std::shared_ptr<const Sector> sector;
+  PolicyBundle policy;
+};
+
+/// The scenario and policy options as one string: two agents with the same
+/// key load the same preload.
+std::string preload_key(const ScenarioChoice& scenario, const PolicyOptions& policy);
+/// Loads them. Throws as loading in the agent would (ScenarioError,
+/// nn::ModelError, std::invalid_argument).
+AgentPreload load_agent_preload(const ScenarioChoice& scenario, const PolicyOptions& policy);
+
 /// Returns the exit code: 0 aircraft or run ended, 3 the aircraft never
-/// appeared, 4 no sweep arrived, 130 stopped, 1 runtime failure.
-int run_aircraft_agent(const AgentOptions& options, const std::atomic<bool>& stop);
+/// appeared, 4 no sweep arrived, 130 stopped, 1 runtime failure. With
+/// `preload` (its key must be the options'), the sector and policy are
+/// taken from it instead of being loaded.
+int run_aircraft_agent(const AgentOptions& options, const std::atomic<bool>& stop,
+                       const AgentPreload* preload = nullptr);
 
 }  // namespace atc

@@ -3,10 +3,11 @@
 #   core     aircraft-steps per second of the simulation core (30, 300 aircraft)
 #   decision one decision's latency, plain and DA+DO, vs the arithmetic limit
 #            and PyTorch (installs Debian's python3-torch and OpenBLAS)
-#   runtime  in-process vs distributed wall time, round trips, agent RSS,
-#            step time with 10-200 agent processes (several minutes)
-#            (BENCH_SAVE=FILE keeps its step-time rows, default
-#            $BUILD_DIR/runtime_steady.json; BENCH_BASELINE=FILE compares with one)
+#   runtime  in-process vs distributed wall time and ratio (plain, DA+DO),
+#            round trips, agent RSS and PSS, the floors, step time with
+#            10-500 agent processes under both discovery modes (~20 minutes)
+#            (BENCH_SAVE=FILE keeps its rows, default $BUILD_DIR/runtime_bench.json;
+#            BENCH_BASELINE=FILE prints each row beside that earlier file's)
 #   view     the live viewer's RSS and CPU beside a 200-aircraft run, 10 clients
 #   deploy/bench.sh [core|decision|runtime|view ...]   (default: the first three)
 #   deploy/bench.sh decision --isa x86-64-v3
@@ -91,8 +92,8 @@ for b in "${which[@]}"; do
       done ;;
     # Both discovery modes side by side (idl/wire/discovery.h); BENCH_BASELINE=FILE
     # (an earlier run's --save) prints each step-time row beside its former self.
-    runtime) "$BUILD_DIR/supervisor/atc_runtime_bench" --rounds 3 --discovery simple,hub \
-               --save "${BENCH_SAVE:-$BUILD_DIR/runtime_steady.json}" ${BENCH_BASELINE:+--baseline "$BENCH_BASELINE"} ;;
+    runtime) "$BUILD_DIR/supervisor/atc_runtime_bench" --rounds 3 --discovery simple,hub --scale 10,50,100,200,500 \
+               --save "${BENCH_SAVE:-$BUILD_DIR/runtime_bench.json}" ${BENCH_BASELINE:+--baseline "$BENCH_BASELINE"} ;;
     view) "$BUILD_DIR/tools/view/atc_view_bench" --aircraft 200 --clients 10 ;;
     *) echo "unknown benchmark '$b' (core, decision, runtime, view)" >&2; exit 2 ;;
   esac

@@ -17,10 +17,13 @@ JOBS=${JOBS:-2}
 # Packaging: dpkg-dev and file (CPack's dpkg-shlibdeps, deploy/package.sh),
 # systemd (systemd-analyze verify of the launcher unit). Interop test: Cyclone
 # DDS (cyclonedds-dev: library, headers and idlc) as a non-Fast-DDS subscriber.
+# DDS-Security: libssl-dev (keystore checks, agent identities minted at start)
+# and openssl (deploy/security/make_keystore.sh).
 PACKAGES=(
   g++ cmake make cpp
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev libgtest-dev zlib1g-dev
+  libssl-dev openssl
   iproute2 nftables procps gnuplot-nox python3
   dpkg-dev file systemd gcc cyclonedds-dev
 )

@@ -37,6 +37,7 @@ set_target_properties(atc_msg PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The DDS layer every process shares: participant and topics from the QoS
 # profile, typed readers and writers, sample <-> core-type mapping, checks.
 add_library(atc_wire STATIC
+  wire/agent_minting.cc
   wire/dds_options.cc
   wire/discovery.cc
   wire/mapping.cc
@@ -47,5 +48,5 @@ add_library(atc_wire STATIC
   wire/sample_checks.cc
   wire/security.cc
 )
-find_package(OpenSSL 3 REQUIRED)  # the keystore checks (wire/security.cc); Fast DDS's plugins use the same library
+find_package(OpenSSL 3 REQUIRED)  # the keystore checks and agent minting (wire/security.cc, wire/agent_minting.cc); Fast DDS's plugins use the same library
 target_link_libraries(atc_wire PUBLIC atc_msg atc_airspace CLI11::CLI11 PRIVATE tinyxml2::tinyxml2 OpenSSL::Crypto atc_warnings)

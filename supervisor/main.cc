@@ -55,7 +55,14 @@ int main(int argc, char** argv) {
       ->check(atc::finite_in(0.0, 1.0));
   app.add_option("--out", o.out_dir, "Output directory (results, logs/)")->required();
   app.add_option("--sim-binary", o.sim_binary, "airspace_sim executable (default: next to this build)");
-  app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: next to this build)");
+  auto* agent_binary = app.add_option("--agent-binary", o.agent_binary,
+                                      "aircraft_agent executable, exec'd for every agent (default: this build's, "
+                                      "agents forked from its spawner)");
+  app.add_option("--agent-start", o.agent_start,
+                 "How agents start: fork (from a spawner that has loaded the libraries, scenario and model once; "
+                 "default) or exec (a new program each)")
+      ->check(CLI::IsMember({"exec", "fork"}))
+      ->excludes(agent_binary);
   app.add_flag("--sim-stats", o.sim_stats, "Each airspace_sim writes round-trip and step-time figures to logs/");
   app.add_flag("--agent-traces", o.agent_traces, "Each agent writes its observations and decisions to logs/");
   app.add_flag("--record-tracks", o.record_tracks,
@@ -77,6 +84,7 @@ int main(int argc, char** argv) {
       ->check(atc::finite_in(0.0, 3600.0));
   atc::add_data_dir_option(app);
   if (const std::optional<int> code = atc::parse_command_line(app, argc, argv, "supervisor")) return *code;
+  if (!o.agent_binary.empty()) o.agent_start = "exec";  // an external agent has no spawner
   if (!lan_warning.empty()) std::fprintf(stderr, "%s\n", lan_warning.c_str());
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: stop every child, write nothing, exit 130

@@ -16,6 +16,7 @@
 #include "airspace_sim/util/log.h"
 #include "doda/catalog/policy_options.h"
 #include "supervisor/process/child_process.h"
+#include "supervisor/remote_launch.h"
 
 namespace atc {
 namespace {
@@ -67,7 +68,10 @@ SimulationDriver::SimulationDriver(const SupervisorOptions& options, std::shared
       dds_(endpoints),
       launchers_(launchers),
       stop_(stop),
-      hooks_(hooks) {}
+      hooks_(hooks),
+      // Agents started here (no --hosts) get identities minted in OUT/identities;
+      // a launcher mints for the agents it starts.
+      minter_(o_.hosts > 0 ? std::string() : o_.keystore, "supervisor", fs::path(o_.out_dir) / "identities") {}
 
 void SimulationDriver::log(const std::string& m) const { log_line("supervisor", m); }
 
@@ -141,16 +145,19 @@ EventLoop::Clock::time_point SimulationDriver::next_deadline(const Simulation& s
 std::unique_ptr<ManagedProcess> SimulationDriver::start_process(msg::LaunchProgram program, std::uint32_t key,
                                                                 std::uint32_t incarnation, std::uint64_t run_id,
                                                                 const std::vector<std::string>& argv,
-                                                                const std::string& log_path, std::string host) {
-  if (host == "local") return std::make_unique<ChildProcess>(argv, log_path);
+                                                                const std::string& log_path, std::string host,
+                                                                const std::function<RemoteParameters()>& remote) {
+  if (host == "local") {
+    if (program == msg::AIRCRAFT_AGENT && exe_.spawner != nullptr) return exe_.spawner->start(argv, log_path);
+    return std::make_unique<ChildProcess>(argv, log_path);
+  }
   if (host.empty()) {
     const std::optional<std::string> h = launchers_->hosts().place();
     if (!h) throw std::runtime_error("no host launcher has room for another process");
     host = *h;
   }
-  RemoteStart r{host, run_id, key, incarnation, program, {argv.begin() + 1, argv.end()},
-                fs::path(log_path).filename().string()};
-  return launchers_->start(r);
+  // Typed: the launcher builds the command line itself (remote_launch.h).
+  return launchers_->start(RemoteStart{host, run_id, key, incarnation, program, remote()});
 }
 
 bool SimulationDriver::start_simulator(Simulation& s) {
@@ -162,7 +169,8 @@ bool SimulationDriver::start_simulator(Simulation& s) {
   if (o_.sim_stats) args.insert(args.end(), {"--stats", s.stem + "_stats.json"});
   try {
     s.sim = start_process(msg::AIRSPACE_SIM, kSimProcessKey, 0, s.run_id, args, s.stem + ".log",
-                          o_.sim_host.empty() ? "local" : o_.sim_host);
+                          o_.sim_host.empty() ? "local" : o_.sim_host,
+                          [&] { return remote_simulator_parameters(o_, s.index, s.seed); });
   } catch (const std::exception& e) {
     log(fmt("simulation %d: cannot start airspace_sim: %s", s.index, e.what()));
     return false;
@@ -194,13 +202,23 @@ void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t 
                                 std::to_string(incarnation), "--sim-pid", std::to_string(s.sim->pid())};
   for (const std::string& a : common_args(s.seed, s.run_id)) args.push_back(a);
   for (const std::string& a : policy_args(o_.policy)) args.push_back(a);
-  if (o_.realtime) {  // the DDS deadline: one step plus half a step of jitter (as airspace_sim requests)
-    args.insert(args.end(), {"--deadline", fmt("%.17g", 1.5 * sector_->decision_interval_s() / o_.time_scale)});
-  }
+  // The DDS deadline in real time: one step plus half a step of jitter (as airspace_sim requests).
+  const double deadline_s = o_.realtime ? 1.5 * sector_->decision_interval_s() / o_.time_scale : 0.0;
+  if (o_.realtime) args.insert(args.end(), {"--deadline", fmt("%.17g", deadline_s)});
   if (o_.agent_traces) args.insert(args.end(), {"--trace", s.stem + fmt("_aircraft_%03u.%u.trace.csv", id, incarnation)});
+  // Discovery slows with the processes on the host: with ~500 on 2 cores a new
+  // agent could wait past 30 s for its first sweep, leave, and its aircraft
+  // held until a replacement came. So 0.15 s per aircraft, never under 30 s.
+  const double first_sweep_timeout_s = std::max(30.0, 0.15 * sector_->scenario().traffic.total_aircraft);
+  args.insert(args.end(), {"--first-sweep-timeout", fmt("%.17g", first_sweep_timeout_s)});
+  // DDS-Security: this agent's own identity, minted now; its --secure points at it (agent_minting.h).
+  minter_.use_for_agent(args, {.aircraft = id, .run_id = s.run_id, .incarnation = incarnation});
   AgentSlot& slot = s.agents[id];
   slot.process = start_process(msg::AIRCRAFT_AGENT, id, incarnation, s.run_id, args, s.agents_log(),
-                               o_.hosts > 0 ? "" : "local");
+                               o_.hosts > 0 ? "" : "local", [&] {
+                                 return remote_agent_parameters(o_, s.index, s.seed,
+                                                                static_cast<std::uint32_t>(s.sim->pid()), deadline_s);
+                               });
   slot.incarnation = incarnation;
   slot.listed = false;
   slot.end_seen = false;
@@ -264,6 +282,7 @@ bool SimulationDriver::holding_agents_for_sweeps(Simulation& s) {
 
 /// Starts the agents whose aircraft enter soon. False if one cannot start.
 bool SimulationDriver::launch_due_agents(Simulation& s) {
+  if (exe_.spawner != nullptr) exe_.spawner->check();  // a dead spawner is said when it is seen, and restarted
   int waiting = 0;
   for (const auto& [id, slot] : s.agents) {
     waiting += slot.process->running() && !s.collector.is_active(id) && !s.collector.has_ended(id) ? 1 : 0;

@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -23,11 +24,13 @@
 #include "airspace_sim/episode/simulation_result.h"
 #include "airspace_sim/sector/sector.h"
 #include "airspace_sim/util/progress_bar.h"
+#include "idl/wire/agent_minting.h"
 #include "idl/wire/node.h"
 #include "supervisor/lan/launch_client.h"
 #include "supervisor/launch_plan.h"
 #include "supervisor/process/event_loop.h"
 #include "supervisor/process/managed_process.h"
+#include "supervisor/process/spawner_client.h"
 #include "supervisor/result_collector.h"
 #include "supervisor/supervisor.h"
 
@@ -49,6 +52,7 @@ struct SupervisorEndpoints {
 struct Executables {
   std::string sim;
   std::string agent;
+  SpawnerClient* spawner = nullptr;  // local agents are forked from it (null: exec'd)
 };
 
 /// Counts of one simulation.
@@ -82,7 +86,8 @@ class SimulationDriver final {
   std::vector<std::string> common_args(std::uint64_t seed, std::uint64_t run_id) const;
   std::unique_ptr<ManagedProcess> start_process(msg::LaunchProgram program, std::uint32_t key, std::uint32_t incarnation,
                                                 std::uint64_t run_id, const std::vector<std::string>& argv,
-                                                const std::string& log_path, std::string host);
+                                                const std::string& log_path, std::string host,
+                                                const std::function<RemoteParameters()>& remote);
   bool start_simulator(Simulation& s);
   void publish_roster(AircraftId id, std::uint64_t run_id, std::uint32_t pid, std::uint32_t incarnation,
                       const std::string& host);
@@ -116,6 +121,8 @@ class SimulationDriver final {
   LaunchClient* launchers_;
   const std::atomic<bool>& stop_;
   RunHooks* hooks_;
+  // DDS-Security: the identity of each agent started here, minted at its start (agent_minting.h).
+  wire::AgentMinter minter_;
 };
 
 }  // namespace atc

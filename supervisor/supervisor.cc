@@ -15,6 +15,7 @@
 #include "airspace_sim/util/log.h"
 #include "airspace_sim/util/output_dir.h"
 #include "airspace_sim/util/progress_bar.h"
+#include "doda/catalog/policy_options.h"
 #include "idl/wire/discovery.h"
 #include "idl/wire/node.h"
 #include "idl/wire/port_mapping.h"
@@ -22,6 +23,7 @@
 #include "idl/wire/reader_events.h"
 #include "supervisor/process/child_process.h"
 #include "supervisor/process/event_loop.h"
+#include "supervisor/process/spawner_client.h"
 #include "supervisor/lan/launch_client.h"
 #include "supervisor/run_state.h"
 #include "supervisor/simulation_driver.h"
@@ -43,7 +45,7 @@ class Supervisor {
         policy_(make_policy(o.policy)),
         surveillance_(wire::surveillance_from_profile(o.qos)),
         exe_{o.sim_binary.empty() ? build_executable("airspace_sim/airspace_sim") : o.sim_binary,
-             o.agent_binary.empty() ? build_executable("aircraft_agent/aircraft_agent") : o.agent_binary} {
+             o.agent_binary.empty() ? build_executable("aircraft_agent/aircraft_agent") : o.agent_binary, nullptr} {
     for (const std::string& b : {exe_.sim, exe_.agent}) {
       if (::access(b.c_str(), X_OK) != 0) throw std::invalid_argument("cannot execute " + b);
     }
@@ -74,6 +76,23 @@ class Supervisor {
       viewer = start_viewer(o_);
       log("live view: " + view_url(o_.view) + " (atc_view, pid " + std::to_string(viewer->pid()) + "; log " +
           o_.out_dir + "/logs/view.log)");
+    }
+    // The agent spawner, started once for the run and after the port mapping
+    // and discovery, whose environment it passes on to the agents it forks.
+    std::unique_ptr<SpawnerClient> spawner;
+    Executables exe = exe_;
+    if (o_.agent_start == "fork" && agents_here > 0) {
+      std::vector<std::string> preload = o_.scenario.to_args();
+      for (const std::string& a : policy_args(o_.policy)) preload.push_back(a);
+      spawner = std::make_unique<SpawnerClient>(SpawnerConfig{
+          .agent_binary = exe_.agent,
+          .preload_args = preload,
+          .shown_args = {"--domain", std::to_string(o_.domain)},
+          .log_path = o_.out_dir + "/logs/spawner.log"});
+      exe.spawner = spawner.get();
+      log("agent start: fork, from a spawner with the scenario and model loaded (--agent-start exec to exec each)");
+    } else {
+      log(std::string("agent start: exec") + (o_.agent_binary.empty() ? "" : " (--agent-binary " + o_.agent_binary + ")"));
     }
     wire::Node node({.domain_id = o_.domain,
                      .qos_profile = o_.qos,
@@ -125,7 +144,7 @@ class Supervisor {
     if (o_.record_tracks) events.watch_data(dds.sweeps.raw());
     events.watch_liveliness(dds.advisories.raw());
     dds.loop = &loop;
-    SimulationDriver driver(o_, sector_, exe_, dds, launchers.get(), stop_, hooks_);
+    SimulationDriver driver(o_, sector_, exe, dds, launchers.get(), stop_, hooks_);
 
     log(fmt("%d simulation%s of %s, policy %s, %s, domain %d, QoS %s; logs in %s/logs", o_.simulations,
             o_.simulations == 1 ? "" : "s",

@@ -40,7 +40,10 @@ struct SupervisorOptions {
   double max_forced_holds = 0.5;   // share of aircraft-steps held for want of an advisory above which the run fails
   std::string out_dir;
   std::string sim_binary;          // default: next to the supervisor's own build
-  std::string agent_binary;
+  std::string agent_binary;        // an external agent, exec'd (no spawner then)
+  // "fork": agents forked from a pre-loaded spawner (supervisor/process/spawner_client.h);
+  // "exec": each agent exec'd. Agents on host launchers are started by them.
+  std::string agent_start = "fork";
   bool sim_stats = false;          // each airspace_sim writes logs/sim_NNNN_stats.json
   bool agent_traces = false;       // each agent writes logs/sim_NNNN_aircraft_MMM.trace.csv
   bool record_tracks = false;      // also write tracks.csv, from the radar sweeps (as atc_run --record-tracks)

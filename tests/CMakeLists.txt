@@ -44,14 +44,16 @@ add_executable(atc_runtime_unit_tests
   runtime/event_loop_test.cc
   runtime/inbox_test.cc
   runtime/node_ids_test.cc
+  runtime/port_mapping_test.cc
   runtime/launch_args_test.cc
   runtime/security_test.cc
   runtime/sweep_size_test.cc
   runtime/supervisor_parts_test.cc
+  runtime/spawner_test.cc
 )
 target_include_directories(atc_runtime_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(atc_runtime_unit_tests PRIVATE ATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(atc_runtime_unit_tests PRIVATE atc_supervisor atc_agent atc_sim_parts GTest::gtest_main atc_warnings)
+target_link_libraries(atc_runtime_unit_tests PRIVATE atc_supervisor atc_agent atc_spawn_protocol atc_sim_parts GTest::gtest_main atc_warnings)
 # Its DDS tests run in a network namespace of their own (isolate_net.sh).
 set_target_properties(atc_runtime_unit_tests PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/isolate_exec.sh)
 gtest_discover_tests(atc_runtime_unit_tests DISCOVERY_TIMEOUT 60)
@@ -76,13 +78,16 @@ add_test(NAME tests.domains_unique COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doma
 # A foreign participant for the tests: spoofed and garbage samples.
 add_executable(atc_rogue runtime/rogue_publisher.cc)
 target_link_libraries(atc_rogue PRIVATE atc_wire CLI11::CLI11 atc_warnings)
+# An agent identity minted as the supervisor does (idl/wire/agent_minting.h).
+add_executable(atc_mint runtime/security_mint.cc)
+target_link_libraries(atc_mint PRIVATE atc_wire CLI11::CLI11 atc_warnings)
 # An observer of atc/aircraft_state, the radar updates by aircraft.
 add_executable(atc_observer runtime/state_observer.cc)
 target_link_libraries(atc_observer PRIVATE atc_wire CLI11::CLI11 atc_warnings)
 
 # Multi-process tests: real processes over real DDS, one domain id each.
 foreach(_t lockstep_equals_inprocess noise_profile kill_agent sigterm bad_config foreign_input realtime_deadline
-    supervisor_restart failed_run schedule_continue)
+    supervisor_restart failed_run schedule_continue spawner hub_discovery)
   add_test(NAME runtime.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/${_t}_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(runtime.${_t} PROPERTIES TIMEOUT 300 LABELS runtime)
 endforeach()
@@ -102,7 +107,7 @@ set_tests_properties(lan.netns PROPERTIES TIMEOUT 300 LABELS runtime SKIP_RETURN
 add_test(NAME runtime.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/soak_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(runtime.soak PROPERTIES TIMEOUT 400 LABELS runtime SKIP_RETURN_CODE 77)
 # Runs across that LAN with real launchers and faults: root only.
-foreach(_t three_hosts launcher_killed packet_loss partition secure)
+foreach(_t three_hosts launcher_killed packet_loss partition secure insecure_attacks)
   add_test(NAME lan.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/lan_${_t}_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(lan.${_t} PROPERTIES TIMEOUT 600 LABELS runtime SKIP_RETURN_CODE 77)
 endforeach()

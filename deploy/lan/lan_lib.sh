@@ -7,6 +7,9 @@
 #   lan_supervisor [supervisor options...]        # on host 1, foreground
 #   lan_stop                                       # always (trap)
 # After lan_start: LAN_PROFILE[K], LAUNCHER_PID[K], LAN_ADDR[K], LAN_DIR.
+# LAN_CAPACITY=N, LAN_QUOTA=N: each launcher's --capacity (default 40) and
+# --quota per supervisor (default half the capacity); LAN_LAUNCHER_OPTS: more
+# launcher options (split at spaces), e.g. "--orphan-grace 5".
 # LAN_KEYSTORE=DIR (deploy/security/make_keystore.sh --hosts h1,h2,...) runs
 # launchers and supervisor with --secure DIR; without it they run --insecure.
 
@@ -54,7 +57,7 @@ lan_start() {
   lan_security
   for k in $(seq 1 "$n"); do
     bash "$LAN_SCRIPT" exec --tag "$LAN_TAG" --host "$k" -- "$LAN_LAUNCHER_BIN" --host "h$k" "${LAN_SECURITY[@]}" \
-      --capacity "${LAN_CAPACITY:-40}" --domain "$LAN_DOMAIN" --qos "${LAN_PROFILE[$k]}" \
+      --capacity "${LAN_CAPACITY:-40}" ${LAN_QUOTA:+--quota "$LAN_QUOTA"} ${LAN_LAUNCHER_OPTS:-} --domain "$LAN_DOMAIN" --qos "${LAN_PROFILE[$k]}" \
       --log-dir "$LAN_DIR/hosts/h$k" >"$LAN_DIR/launcher_h$k.log" 2>&1 &
     LAUNCHER_PID[$k]=$!
   done

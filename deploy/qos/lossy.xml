@@ -20,8 +20,11 @@
          The ports are the RTPS standard ones (7400 + 250 d ...): room for
          120 participants a host, and a third-party DDS tool hears the run
          with its defaults. A run with more participants on one host takes
-         domain gain 500 (245 participants), chosen by the supervisor
-         (idl/wire/port_mapping.h); domain ids are limited to 0..115. -->
+         domain gain 500 (245 participants, domains 0..115) or 1250 (620,
+         domains 0..45: steady:500), chosen by the supervisor
+         (idl/wire/port_mapping.h); such a run also finds its participants
+         through the supervisor as discovery server, not this list
+         (idl/wire/discovery.h). -->
     <transport_descriptors>
       <transport_descriptor>
         <transport_id>atc_loopback</transport_id>

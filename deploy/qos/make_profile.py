@@ -38,8 +38,8 @@ SERVER0_PREFIX = "44.53.00.5f.45.50.52.4f.53.49.4d.41"
 
 # The RTPS standard port mapping, what every DDS implementation uses by
 # default. The processes set it again in code (idl/wire/port_mapping.h),
-# and take domain gain 500 instead when a run has more than 120
-# participants on one host.
+# and take domain gain 500 (wide) or 1250 (vast) instead when a run has
+# more than 120 (245) participants on one host.
 PORTS = """        <port>
           <portBase>7400</portBase>
           <domainIDGain>250</domainIDGain>
@@ -51,7 +51,7 @@ PORTS = """        <port>
 # no one) when the tries run out. The processes choose their ids instead
 # (idl/wire/node.h): the supervisor 0, airspace_sim 1, an agent the first id
 # from its aircraft id whose ports are free, inside the domain's 2..119
-# (2..244 with the wide mapping).
+# (2..244 with the wide mapping, 2..619 with the vast one).
 MUTATIONS = """          <mutation_tries>0</mutation_tries>"""
 
 LEASE = """            <!-- A vanished participant is dropped after 10 s. With 4 s,
@@ -122,8 +122,11 @@ def loopback():
          The ports are the RTPS standard ones (7400 + 250 d ...): room for
          120 participants a host, and a third-party DDS tool hears the run
          with its defaults. A run with more participants on one host takes
-         domain gain 500 (245 participants), chosen by the supervisor
-         (idl/wire/port_mapping.h); domain ids are limited to 0..115."""
+         domain gain 500 (245 participants, domains 0..115) or 1250 (620,
+         domains 0..45: steady:500), chosen by the supervisor
+         (idl/wire/port_mapping.h); such a run also finds its participants
+         through the supervisor as discovery server, not this list
+         (idl/wire/discovery.h)."""
     return participant("atc_loopback", "127.0.0.1", 2, "", lists, comment), "every packet stays on this host"
 
 

@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "idl/wire/port_mapping.h"
 #include "idl/wire/qos_profile.h"
 
 namespace atc::wire {
@@ -23,10 +24,10 @@ constexpr const char* kHubPrefix = "hub:";
 std::string hub_value() {
   const char* env = std::getenv(kDiscoveryEnvVar);
   const std::string v = env == nullptr ? "" : env;
-  if (v.empty() || v == "simple") return "";
+  if (v.empty() || v == "simple" || v == "auto") return "";
   if (v.rfind(kHubPrefix, 0) != 0 || v.size() == std::char_traits<char>::length(kHubPrefix)) {
     throw WireError(std::string(kDiscoveryEnvVar) + "=" + v +
-                    ": expected simple, or hub for the supervisor (which passes hub:PREFIX to its children)");
+                    ": expected auto, simple, or hub for the supervisor (which passes hub:PREFIX to its children)");
   }
   return v.substr(std::char_traits<char>::length(kHubPrefix));
 }
@@ -44,10 +45,16 @@ rtps::GuidPrefix_t parse_prefix(const std::string& text) {
 
 std::string choose_discovery(bool hub_possible) {
   const char* env = std::getenv(kDiscoveryEnvVar);
-  const std::string asked = env == nullptr ? "" : env;
+  std::string asked = env == nullptr ? "" : env;
+  if (asked.empty() || asked == "auto") {
+    // The hub where the run is past the standard ports anyway (a tool with
+    // default settings could not join it either), simple discovery below.
+    asked = current_port_mapping() == PortMapping::kStandard ? "simple" : "hub";
+    ::setenv(kDiscoveryEnvVar, asked.c_str(), 1);
+  }
   if (asked != "hub") {
     hub_value();  // checks it; an inherited hub:PREFIX is kept
-    return asked.empty() ? "simple" : asked;
+    return asked;
   }
   if (!hub_possible) {
     ::setenv(kDiscoveryEnvVar, "simple", 1);
@@ -65,8 +72,11 @@ std::string choose_discovery(bool hub_possible) {
 }
 
 std::string describe_discovery(const std::string& value) {
+  const char* ports = std::getenv(kPortMappingEnvVar);
   return value.rfind(kHubPrefix, 0) == 0
-             ? "hub (the supervisor's participant is the discovery server on 127.0.0.1, prefix " + value.substr(4) + ")"
+             ? "hub (the supervisor's participant is the discovery server on 127.0.0.1; another process joins with " +
+                   std::string(kDiscoveryEnvVar) + "=" + value +
+                   (ports != nullptr && *ports != '\0' ? std::string(" ") + kPortMappingEnvVar + "=" + ports : "") + ")"
              : "simple (the QoS profile's own)";
 }
 

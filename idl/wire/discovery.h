@@ -14,28 +14,46 @@
 /// an arrival does not wake every agent. Clients ping it every 50 ms until
 /// it answers (450 ms, Fast DDS's default, doubled the agents' start CPU at
 /// 200 agents: the clients keep announcing until then).
-/// Measured (atc_runtime_bench --steady-only --discovery simple,hub; 2
-/// vCPUs, noisy): with 200 agents the hub cuts step p50 by ~30%, the agents'
-/// CPU per advisory by ~35-50% and the sim's by ~30%; at 10-50 agents it is
-/// equal or up to 1.7x slower (noise of the same size). A participant that is not the hub's client (atc_observer, atc_rogue, a
-/// third-party DDS tool with its defaults) no longer finds the run. So it is
-/// asked for, not the default: ATC_DDS_DISCOVERY=hub in the supervisor's
-/// environment, for a run whose processes all start on this host without
-/// DDS-Security; its children inherit the resolved value, as $ATC_DDS_PORTS
-/// (port_mapping.h).
+/// Which one a run takes ("auto", the default): the hub when the run has
+/// more participants on this host than the RTPS standard ports hold (the
+/// wide or vast mapping, port_mapping.h: steady:200, steady:500), simple
+/// discovery otherwise. Why, measured (atc_runtime_bench --discovery
+/// hub,simple; 2 vCPUs shared with other builds, so +-30% noise):
+///  - up to 100 agents the hub is no faster (equal within the noise, at 10
+///    up to 1.7x slower in some runs), and simple discovery lets a process
+///    outside the run (atc_observer, atc_view attaching, a third-party DDS
+///    tool with its defaults) find it: the tests and tools that do so run
+///    case B's 30 aircraft on the standard ports;
+///  - with 200 and 500 agents the hub took less CPU in every pair (the
+///    simulator's 4.0 vs 5.6 s at 200; the run's 25 vs 29 s at 200, 229 vs
+///    275 s at 500), 26-36% fewer context switches per advisory, and no
+///    peer was dropped for its lease (simple: 10 at 500, which Fast DDS 2.9
+///    does not always re-match); its step time was equal at 200 in a quiet
+///    pair and longer in a loaded one (112 vs 79 ms; at 500 1.2 vs 0.6 s);
+///  - a run past the standard ports is on ports a tool with default settings
+///    does not use, so the hub costs no such visitor there.
+/// A process that is not the supervisor's child joins a hub run as one more
+/// client with the value the supervisor prints ("DDS discovery: hub ...
+/// ATC_DDS_DISCOVERY=hub:PREFIX ATC_DDS_PORTS=wide"). ATC_DDS_DISCOVERY=simple
+/// or =hub in the supervisor's environment forces one; the hub needs every
+/// process on this host and no DDS-Security (else simple). Its children
+/// inherit the resolved value, as $ATC_DDS_PORTS.
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <string>
 
 namespace atc::wire {
 
-/// Unset or "simple": the profile's discovery. "hub": asked of the
-/// supervisor. "hub:PREFIX": the supervisor's discovery server, PREFIX its
+/// Unset or "auto": chosen by the supervisor as above. "simple": the
+/// profile's discovery. "hub": asked of the supervisor. "hub:PREFIX": the
+/// supervisor's discovery server, PREFIX its
 /// GUID prefix (12 hex bytes joined by dots), at the unicast metatraffic
 /// port of participant 0.
 inline constexpr const char* kDiscoveryEnvVar = "ATC_DDS_DISCOVERY";
 
-/// For the supervisor: resolves $ATC_DDS_DISCOVERY. "hub", when `hub_possible`
+/// For the supervisor, after choose_port_mapping(): resolves
+/// $ATC_DDS_DISCOVERY ("auto" first becomes hub or simple by the port
+/// mapping). "hub", when `hub_possible`
 /// (every process on this host, no DDS-Security), becomes "hub:PREFIX" with
 /// a prefix whose bytes 4-5 hold this process's pid as Fast DDS's own
 /// prefixes do (written_by(), node.h, checks them); without `hub_possible`
@@ -43,8 +61,8 @@ inline constexpr const char* kDiscoveryEnvVar = "ATC_DDS_DISCOVERY";
 /// starts and returns it. Throws WireError naming a malformed value.
 std::string choose_discovery(bool hub_possible);
 
-/// "hub (the supervisor's participant is the discovery server, 127.0.0.1)"
-/// or "simple (...)" for a value of $ATC_DDS_DISCOVERY.
+/// "hub (... another process joins with ATC_DDS_DISCOVERY=hub:PREFIX
+/// ATC_DDS_PORTS=wide)" or "simple (...)" for a value of $ATC_DDS_DISCOVERY.
 std::string describe_discovery(const std::string& value);
 
 /// Applies $ATC_DDS_DISCOVERY to a participant's QoS whose port parameters

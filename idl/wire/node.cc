@@ -1,4 +1,5 @@
 #include "idl/wire/node.h"
+#include "idl/wire/agent_minting.h"
 #include "idl/wire/discovery.h"
 #include "idl/wire/port_mapping.h"
 
@@ -79,7 +80,7 @@ Node::Node(const NodeOptions& options) : options_(options) {
   // not from 2, keeps a new agent off the ports an agent left a moment ago.
   wire.builtin.mutation_tries = 0;
   const PortMapping ports_mapping = current_port_mapping();  // port_mapping.h: standard unless a run needs more
-  apply_port_mapping(ports_mapping, qos);
+  apply_port_mapping(ports_mapping, options.domain_id, qos);  // throws if the domain's ports would pass 65535
   apply_discovery(options.domain_id, options.participant_id, qos);  // discovery.h: simple, or the supervisor's hub
   check_identity(options.security);  // a wrong file would fail creation without a word
   apply_security(options.security, qos);
@@ -127,6 +128,7 @@ Node::Node(const NodeOptions& options) : options_(options) {
                                                        std::to_string(kFirstOtherParticipantId) + ".." +
                                                        std::to_string(participants_per_host(ports_mapping) - 1) + ")"));
   }
+  release_minted_key(options.security);  // agent_minting.h: Fast DDS has read it; a minted key leaves the disk now
   publisher_for({});
   subscriber_for({});
 }

@@ -41,9 +41,9 @@ namespace dds = eprosima::fastdds::dds;
 /// With the wide port mapping (500 ports a domain, port_mapping.h) the RTPS
 /// ports of domain 115 are the last below 65536.
 inline constexpr int kMaxDomainId = 115;
-/// Participant ids at most (the wide mapping's 0..244; the standard one,
-/// the default, has 0..119: participants_per_host()).
-inline constexpr int kParticipantsPerDomain = 245;
+/// Participant ids at most (the vast mapping's 0..619, domains 0..45; the
+/// standard one, the default, has 0..119: participants_per_host()).
+inline constexpr int kParticipantsPerDomain = 620;
 
 /// Participant ids. The one-host profile announces only to the ports of ids
 /// 0 and 1 (deploy/qos): the two processes every other one talks to. Any
@@ -187,6 +187,13 @@ class Node final {
   std::optional<std::vector<std::string>> writer_partitions(const eprosima::fastrtps::rtps::GUID_t& writer) const {
     return peer_log_->writer_partitions(writer);
   }
+  /// DDS-Security: a discovered participant's certificate subject (PeerLog).
+  std::optional<std::string> participant_subject(const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const {
+    return peer_log_->participant_subject(participant);
+  }
+  /// DDS-Security: failed authentications so far, and of how many distinct participants.
+  long peers_unauthenticated() const { return peer_log_->unauthenticated(); }
+  long peers_unauthenticated_distinct() const { return peer_log_->unauthenticated_participants(); }
   const NodeOptions& options() const { return options_; }
 
  private:

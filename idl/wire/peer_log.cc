@@ -11,6 +11,17 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
   // The GUID prefix differs per participant; name and pid say who it was.
   const std::string peer = std::string(info.info.m_participantName.c_str()) + " (pid " +
                            std::to_string(guid_process_id16(info.info.m_guid)) + ")";
+  if (info.status == Info::DISCOVERED_PARTICIPANT) {
+    for (const auto& p : info.info.identity_token_.properties()) {
+      if (p.name() == "dds.cert.sn") {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        subjects_[info.info.m_guid.guidPrefix] = p.value();
+      }
+    }
+  } else if (info.status == Info::REMOVED_PARTICIPANT || info.status == Info::DROPPED_PARTICIPANT) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    subjects_.erase(info.info.m_guid.guidPrefix);
+  }
   if (info.status == Info::DROPPED_PARTICIPANT) {
     ++dropped_;
     {
@@ -40,6 +51,26 @@ void PeerLog::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* 
   } else {
     writer_partitions_.erase(info.info.guid());
   }
+}
+
+void PeerLog::onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant* /*participant*/,
+                                          eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  if (info.status != eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+  ++unauthenticated_;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (unauthenticated_peers_.size() < 100000) unauthenticated_peers_.insert(info.guid.guidPrefix);  // bounded
+}
+
+long PeerLog::unauthenticated_participants() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<long>(unauthenticated_peers_.size());
+}
+
+std::optional<std::string> PeerLog::participant_subject(const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = subjects_.find(participant);
+  if (it == subjects_.end()) return std::nullopt;
+  return it->second;
 }
 
 std::optional<std::vector<std::string>> PeerLog::writer_partitions(const eprosima::fastrtps::rtps::GUID_t& writer) const {

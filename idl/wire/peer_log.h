@@ -37,6 +37,18 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  /// DDS-Security: a remote participant whose authentication failed.
+  void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant* participant,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+
+  /// With DDS-Security, the certificate subject of a discovered participant
+  /// (its identity token's dds.cert.sn; a participant is discovered only
+  /// once authenticated); nullopt if unknown or plain DDS.
+  std::optional<std::string> participant_subject(const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const;
+  /// Failed authentications so far (Fast DDS retries a handshake every second or so).
+  long unauthenticated() const { return unauthenticated_.load(); }
+  /// Distinct remote participants whose authentication failed so far.
+  long unauthenticated_participants() const;
 
   /// The partitions of the remote writer `writer` as discovered; nullopt if
   /// it is not (or no longer) known.
@@ -49,9 +61,12 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   Sink sink_;
   std::atomic<long> dropped_{0};
   std::atomic<long> found_again_{0};
+  std::atomic<long> unauthenticated_{0};
   mutable std::mutex mutex_;
   std::set<std::string> dropped_peers_;  // guarded by mutex_
   std::map<eprosima::fastrtps::rtps::GUID_t, std::vector<std::string>> writer_partitions_;  // guarded by mutex_
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> subjects_;                   // guarded by mutex_
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> unauthenticated_peers_;                   // guarded by mutex_
 };
 
 /// A sink for the simulator and the supervisor: logs peers found again as

@@ -68,11 +68,59 @@ void check_dates(const fs::path& file, const X509* cert) {
   if (X509_cmp_current_time(X509_get0_notAfter(cert)) < 0) fail(file, "expired (make a new one: deploy/security/README.md)");
 }
 
-/// `cert` is signed by `ca` (file names for the message).
-void check_signed_by(const fs::path& file, X509* cert, const fs::path& ca_file, X509* ca) {
-  if (X509_check_issued(ca, cert) != X509_V_OK || X509_verify(cert, X509_get0_pubkey(ca)) != 1) {
-    ERR_clear_error();
-    fail(file, "not signed by the CA " + ca_file.string());
+/// The identity CAs of `file` as Fast DDS loads them (FileProvider::load_ca):
+/// every certificate in it trusted, every CRL in it added.
+StorePtr read_ca_bundle(const fs::path& file, bool& has_crls) {
+  BioPtr in = open_file(file);
+  using InfoStack = STACK_OF(X509_INFO);
+  std::unique_ptr<InfoStack, void (*)(InfoStack*)> infos(PEM_X509_INFO_read_bio(in.get(), nullptr, nullptr, nullptr),
+                                                          [](InfoStack* s) { sk_X509_INFO_pop_free(s, X509_INFO_free); });
+  if (!infos) fail(file, "not PEM certificates" + openssl_reason());
+  StorePtr store(X509_STORE_new());
+  int certs = 0;
+  has_crls = false;
+  for (int i = 0; i < sk_X509_INFO_num(infos.get()); ++i) {
+    const X509_INFO* info = sk_X509_INFO_value(infos.get(), i);
+    if (info->x509 != nullptr) certs += X509_STORE_add_cert(store.get(), info->x509) == 1 ? 1 : 0;
+    if (info->crl != nullptr) has_crls = X509_STORE_add_crl(store.get(), info->crl) == 1 || has_crls;
+  }
+  if (certs == 0) fail(file, "holds no certificate");
+  return store;
+}
+
+std::string subject_of(const X509* cert) {
+  char buf[256];
+  X509_NAME_oneline(X509_get_subject_name(cert), buf, sizeof buf);
+  return buf;
+}
+
+/// `cert` verifies against the identity CAs `trusted` with the flags Fast DDS
+/// uses in every handshake (PKIDH.cpp verify_certificate): the root, or a
+/// minting CA the root issued whose name constraints admit the subject.
+void check_chain(const fs::path& file, X509* cert, X509_STORE* trusted, bool crls, const fs::path& ca_file) {
+  std::unique_ptr<X509_STORE_CTX, Deleter<X509_STORE_CTX, X509_STORE_CTX_free>> ctx(X509_STORE_CTX_new());
+  if (!ctx || X509_STORE_CTX_init(ctx.get(), trusted, cert, nullptr) != 1) fail(file, "cannot be verified" + openssl_reason());
+  X509_STORE_CTX_set_flags(ctx.get(), (crls ? X509_V_FLAG_CRL_CHECK : 0) | X509_V_FLAG_CHECK_SS_SIGNATURE |
+                                          X509_V_FLAG_POLICY_CHECK);
+  if (X509_verify_cert(ctx.get()) == 1) return;
+  ERR_clear_error();
+  const int error = X509_STORE_CTX_get_error(ctx.get());
+  const X509* at = X509_STORE_CTX_get_current_cert(ctx.get());
+  const std::string issuer = at != nullptr && at != cert ? " '" + subject_of(at) + "'" : "";
+  switch (error) {
+    case X509_V_ERR_CERT_REVOKED:
+      fail(file, "revoked (listed in the CRL of its CA" + issuer + ")");
+    case X509_V_ERR_CERT_HAS_EXPIRED:
+      fail(file, "its issuing CA" + issuer + " expired (make a new one: deploy/security/README.md)");
+    case X509_V_ERR_PERMITTED_VIOLATION:
+    case X509_V_ERR_EXCLUDED_VIOLATION:
+      fail(file, "its subject '" + subject_of(cert) + "' is outside what its CA may certify (a minting CA certifies "
+                 "agents only: OU=agents,O=atc-doda)");
+    case X509_V_ERR_UNABLE_TO_GET_CRL:
+      fail(file, "no revocation list of its CA in " + ca_file.string() +
+                     " (make_keystore.sh --revoke writes one for every CA; copy public/ to every host)");
+    default:
+      fail(file, "not signed by the CA " + ca_file.string() + " (" + X509_verify_cert_error_string(error) + ")");
   }
 }
 
@@ -250,14 +298,26 @@ void check_identity(const SecurityConfig& c) {
   if (!fs::is_directory(f.cert.parent_path())) {
     fail(f.cert.parent_path(), "no identity '" + c.identity + "' in the keystore (deploy/security/make_keystore.sh)");
   }
-  const X509Ptr identity_ca = read_cert(f.identity_ca);
+  const X509Ptr identity_ca = read_cert(f.identity_ca);  // the root: the bundle's first certificate
   check_dates(f.identity_ca, identity_ca.get());
+  bool bundle_crls = false;
+  const StorePtr trusted = read_ca_bundle(f.identity_ca, bundle_crls);
   const X509Ptr permissions_ca = read_cert(f.permissions_ca);
   check_dates(f.permissions_ca, permissions_ca.get());
 
+  const bool minted = fs::exists(f.cert.parent_path() / "minted");
+  if (!fs::exists(f.cert) && !minted && c.identity.starts_with("aircraft_agent_") && fs::exists(f.permissions)) {
+    fail(f.cert.parent_path(), "holds only the permissions of aircraft slot '" + c.identity +
+                                   "': agents get their identity minted when the supervisor (or a launcher) starts "
+                                   "them, or make the keystore with --premade-agents yes");
+  }
   const X509Ptr cert = read_cert(f.cert);
+  if (minted && X509_cmp_current_time(X509_get0_notAfter(cert.get())) < 0) {
+    fail(f.cert, "expired: a minted agent identity lives only for its agent's run (idl/wire/agent_minting.h); "
+                 "its starter mints a new one at each start");
+  }
   check_dates(f.cert, cert.get());
-  check_signed_by(f.cert, cert.get(), f.identity_ca, identity_ca.get());
+  bool crls = bundle_crls;
   if (fs::exists(f.crl)) {
     CrlPtr crl(PEM_read_bio_X509_CRL(open_file(f.crl).get(), nullptr, nullptr, nullptr));
     if (!crl) fail(f.crl, "not a PEM certificate revocation list" + openssl_reason());
@@ -267,7 +327,10 @@ void check_identity(const SecurityConfig& c) {
     }
     X509_REVOKED* entry = nullptr;
     if (X509_CRL_get0_by_cert(crl.get(), &entry, cert.get()) == 1) fail(f.cert, "revoked (listed in " + f.crl.string() + ")");
+    X509_STORE_add_crl(trusted.get(), crl.get());
+    crls = true;
   }
+  check_chain(f.cert, cert.get(), trusted.get(), crls, f.identity_ca);
 
   struct stat st {};
   if (::stat(f.key.c_str(), &st) != 0) fail(f.key, "missing");

@@ -6,6 +6,10 @@
 ///   KEYSTORE/public/{identity_ca.cert.pem, permissions_ca.cert.pem, governance.p7s[, identity_crl.pem]}
 ///   KEYSTORE/enclaves/IDENTITY/{cert.pem, key.pem, permissions.p7s}
 ///
+/// identity_ca.cert.pem is a bundle: the root identity CA, then the
+/// agent-minting CA of each host, which certify agents only (an agent's
+/// identity is minted when it starts, agent_minting.h).
+///
 /// check_identity() reads those files before anything starts and names the
 /// first file that is missing, expired, revoked, signed by the wrong CA,
 /// readable by others (a key) or does not grant what the identity's role
@@ -15,8 +19,8 @@
 ///
 /// Identities, one per role: "supervisor", "airspace_sim",
 /// "aircraft_agent_N" (may advise aircraft N only: its writer lives in the
-/// partition advisory_partition(N), which only its permissions grant),
-/// "launcher_HOST".
+/// partition advisory_partition(N), which only its permissions grant;
+/// minted per start), "launcher_HOST".
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 

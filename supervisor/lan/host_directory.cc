@@ -5,7 +5,7 @@
 namespace atc {
 
 bool HostDirectory::heard(const std::string& name, std::uint32_t pid, std::uint64_t incarnation,
-                          std::uint32_t capacity, std::uint32_t running, Clock::time_point now) {
+                          std::uint32_t capacity, std::uint32_t running, Clock::time_point now, std::uint32_t quota) {
   auto [it, fresh] = hosts_.try_emplace(name);
   HostInfo& h = it->second;
   if (!fresh && h.lost) return false;
@@ -15,6 +15,7 @@ bool HostDirectory::heard(const std::string& name, std::uint32_t pid, std::uint6
   h.launcher_pid = pid;
   h.launcher_incarnation = incarnation;
   h.capacity = capacity;
+  h.quota = quota;
   h.running_reported = running;
   h.last_heard = now;
   return restarted;
@@ -44,8 +45,9 @@ std::optional<HostDirectory::Clock::time_point> HostDirectory::next_expiry() con
 std::optional<std::string> HostDirectory::place() const {
   const HostInfo* best = nullptr;
   for (const auto& [name, h] : hosts_) {  // in name order: ties keep the first
-    if (h.lost || h.capacity == 0 || h.placed >= static_cast<int>(h.capacity)) continue;
-    if (best == nullptr || static_cast<double>(h.placed) / h.capacity < static_cast<double>(best->placed) / best->capacity) {
+    if (h.lost || slots_of(h) == 0 || h.placed >= static_cast<int>(slots_of(h))) continue;
+    if (best == nullptr ||
+        static_cast<double>(h.placed) / slots_of(h) < static_cast<double>(best->placed) / slots_of(*best)) {
       best = &h;
     }
   }

@@ -6,7 +6,7 @@
 ///
 /// Placement rule: among the live hosts with a free slot (processes this
 /// supervisor placed there and that still run < the capacity the host
-/// announced), the one with the lowest share used (placed / capacity);
+/// announced, and < its quota for one supervisor), the one with the lowest share used (placed / capacity);
 /// ties go to the host name first in alphabetical order. A host silent for
 /// longer than the host timeout is lost for good in this run: what ran
 /// there is reported ended, and is placed again elsewhere.
@@ -25,6 +25,7 @@ struct HostInfo {
   std::uint32_t launcher_pid = 0;
   std::uint64_t launcher_incarnation = 0;
   std::uint32_t capacity = 0;
+  std::uint32_t quota = 0;             // of one supervisor; 0: the capacity
   std::uint32_t running_reported = 0;  // what the launcher says it runs
   int placed = 0;                      // this supervisor's processes running there
   bool lost = false;
@@ -41,7 +42,7 @@ class HostDirectory {
   /// Returns true if a live host's launcher restarted (another incarnation):
   /// whatever it ran is gone.
   bool heard(const std::string& name, std::uint32_t pid, std::uint64_t incarnation, std::uint32_t capacity,
-             std::uint32_t running, Clock::time_point now);
+             std::uint32_t running, Clock::time_point now, std::uint32_t quota = 0);
   /// Marks hosts silent for longer than the timeout lost; returns their names.
   std::vector<std::string> expire(Clock::time_point now);
   /// When the next live host expires if it stays silent (none: no live host).
@@ -59,5 +60,8 @@ class HostDirectory {
   std::chrono::milliseconds timeout_;
   std::map<std::string, HostInfo> hosts_;
 };
+
+/// The processes this supervisor may place on `h` at once.
+inline std::uint32_t slots_of(const HostInfo& h) { return h.quota > 0 && h.quota < h.capacity ? h.quota : h.capacity; }
 
 }  // namespace atc

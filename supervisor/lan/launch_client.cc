@@ -2,7 +2,11 @@
 
 #include <signal.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <stdexcept>
+
+#include "airspace_sim/util/log.h"
 
 namespace atc {
 
@@ -24,7 +28,9 @@ class RemoteProcess final : public ManagedProcess {
     return !running();
   }
   void signal(int sig) const override {
-    if (running()) client_.request(tracked(), msg::SIGNAL, sig);
+    const std::optional<msg::LaunchSignal> kind = signal_kind(sig);
+    if (!kind) throw std::invalid_argument("signal " + std::to_string(sig) + " is not one a launcher sends (launch_request.idl)");
+    if (running()) client_.request(tracked(), msg::SIGNAL, *kind);
   }
   void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(2000)) override {
     for (int sig : {SIGTERM, SIGKILL}) {
@@ -49,9 +55,20 @@ class RemoteProcess final : public ManagedProcess {
   LaunchClient::Key key_;
 };
 
+std::string participant_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+  std::string s;
+  for (const auto b : prefix.value) {
+    char hex[3];
+    std::snprintf(hex, sizeof hex, "%02x", static_cast<unsigned>(b));
+    s += hex;
+  }
+  return s;
+}
+
 LaunchClient::LaunchClient(wire::Node& node, std::chrono::milliseconds host_timeout, EventLoop& loop,
                            wire::ReaderEvents& events)
     : node_(node),
+      self_(participant_name(node.participant().guid().guidPrefix)),
       hosts_(host_timeout),
       loop_(loop),
       requests_(node.writer<msg::LaunchRequest>()),
@@ -89,7 +106,8 @@ std::vector<std::string> LaunchClient::pump() {
       ++foreign_;
       continue;
     }
-    if (hosts_.heard(host, a.data.launcher_pid(), a.data.launcher_incarnation(), a.data.capacity(), a.data.running(), now)) {
+    if (hosts_.heard(host, a.data.launcher_pid(), a.data.launcher_incarnation(), a.data.capacity(), a.data.running(), now,
+                     a.data.quota())) {
       // Its children died with the old launcher, and the new one ignores
       // requests for the old one: no status will ever come for them.
       end_on_host(host, "the launcher of host " + host + " restarted");
@@ -104,6 +122,17 @@ std::vector<std::string> LaunchClient::pump() {
       ++foreign_;
       continue;
     }
+    // A host that refuses requests (anyone's) is told to the operator, every 10 s at most.
+    auto& [refused, logged_at] = refused_by_host_[host];
+    if (s.data.refused_total() > refused && now - logged_at > std::chrono::seconds(10)) {
+      logged_at = now;
+      log_line("supervisor", "host " + host + " has refused " + std::to_string(s.data.refused_total()) +
+                                 " launch requests so far (its log says whose and why)");
+    }
+    refused = std::max<std::uint64_t>(refused, s.data.refused_total());
+    // Another requester's news (a refusal of someone's request for a key
+    // this supervisor uses too) is not about its process.
+    if (s.data.requester().to_string() != self_) continue;
     auto it = tracked_.find(Key{host, s.data.process_key(), s.data.run_id(), s.data.incarnation()});
     if (it == tracked_.end() || it->second.status) continue;  // an earlier run's or incarnation's news
     Tracked& t = it->second;
@@ -139,21 +168,15 @@ bool LaunchClient::wait_for_hosts(int n, std::chrono::milliseconds timeout) {
 std::unique_ptr<ManagedProcess> LaunchClient::start(const RemoteStart& s) {
   const HostInfo* h = hosts_.find(s.host);
   if (h == nullptr || h->lost) throw std::invalid_argument("host " + s.host + " is not available");
-  // The wire's bounds (launch_request.idl): refuse rather than truncate.
-  if (s.args.size() > 128) throw std::invalid_argument("more than 128 arguments for a remote process");
-  for (const std::string& a : s.args) {
-    if (a.size() > 512) throw std::invalid_argument("a remote process argument is longer than 512 characters: " + a.substr(0, 40) + "...");
-  }
-  if (s.log_name.size() > 128) throw std::invalid_argument("log file name longer than 128 characters: " + s.log_name);
   const Key key{s.host, s.process_key, s.run_id, s.incarnation};
   Tracked& t = tracked_[key];
   t = Tracked{s, h->launcher_incarnation, 0, std::nullopt};
   hosts_.placed(s.host, +1);
-  request(t, msg::START, 0);
+  request(t, msg::START, msg::SIGNAL_TERM);
   return std::make_unique<RemoteProcess>(*this, key);
 }
 
-void LaunchClient::request(const Tracked& t, msg::LaunchAction action, int sig) {
+void LaunchClient::request(const Tracked& t, msg::LaunchAction action, msg::LaunchSignal sig) {
   msg::LaunchRequest r;
   r.host(t.start.host);
   r.process_key(t.start.process_key);
@@ -162,11 +185,11 @@ void LaunchClient::request(const Tracked& t, msg::LaunchAction action, int sig) 
   r.launcher_incarnation(t.launcher_incarnation);
   r.program(t.start.program);
   r.action(action);
-  r.signal_number(sig);
+  r.signal_kind(sig);
   if (action == msg::START) {
-    std::vector<eprosima::fastrtps::fixed_string<512>> args(t.start.args.begin(), t.start.args.end());
-    r.args(args);
-    r.log_name(t.start.log_name);
+    r.run(t.start.parameters.run);
+    r.simulator(t.start.parameters.simulator);
+    r.agent(t.start.parameters.agent);
   }
   requests_.write(r);
 }
@@ -175,7 +198,7 @@ void LaunchClient::release(const Key& key) {
   auto it = tracked_.find(key);
   if (it == tracked_.end()) return;
   const HostInfo* h = hosts_.find(std::get<0>(key));
-  if (h != nullptr && !h->lost) request(it->second, msg::RELEASE, 0);
+  if (h != nullptr && !h->lost) request(it->second, msg::RELEASE, msg::SIGNAL_TERM);
   tracked_.erase(it);
 }
 

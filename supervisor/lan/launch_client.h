@@ -19,6 +19,7 @@
 #include "idl/wire/node.h"
 #include "idl/wire/reader_events.h"
 #include "supervisor/lan/host_directory.h"
+#include "supervisor/lan/launch_args.h"
 #include "supervisor/process/event_loop.h"
 #include "supervisor/process/managed_process.h"
 
@@ -26,8 +27,13 @@ namespace atc {
 
 class RemoteProcess;
 
-/// process_key of the simulator (agents use their aircraft id).
-inline constexpr std::uint32_t kSimProcessKey = 0xFFFFFFFFu;
+/// The typed parameters of a remote START (idl/launch_request.idl); the
+/// launcher builds the command line from them (launch_args.h).
+struct RemoteParameters {
+  msg::LaunchRun run;
+  msg::LaunchSimulator simulator;  // AIRSPACE_SIM
+  msg::LaunchAgent agent;          // AIRCRAFT_AGENT (its aircraft is the process key)
+};
 
 struct RemoteStart {
   std::string host;
@@ -35,9 +41,12 @@ struct RemoteStart {
   std::uint32_t process_key = 0;
   std::uint32_t incarnation = 0;
   msg::LaunchProgram program = msg::AIRCRAFT_AGENT;
-  std::vector<std::string> args;  // argv[1..]
-  std::string log_name;           // a file name in the launcher's log directory
+  RemoteParameters parameters;
 };
+
+/// A participant as launchers and supervisors name it (LaunchStatus::requester):
+/// its GUID prefix in hex.
+std::string participant_name(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
 
 class LaunchClient final {
  public:
@@ -55,8 +64,9 @@ class LaunchClient final {
   /// Launch statuses from processes other than the host's launcher.
   long foreign() const { return foreign_; }
 
+
   /// Asks `s.host` to start a process; throws std::invalid_argument if the
-  /// host is unknown or lost.
+  /// host is unknown or lost, or a name does not fit the wire's bounds.
   std::unique_ptr<ManagedProcess> start(const RemoteStart& s);
 
  private:
@@ -69,7 +79,7 @@ class LaunchClient final {
   };
   using Key = std::tuple<std::string, std::uint32_t, std::uint64_t, std::uint32_t>;  // host, process, run, incarnation
 
-  void request(const Tracked& t, msg::LaunchAction action, int sig);
+  void request(const Tracked& t, msg::LaunchAction action, msg::LaunchSignal sig);
   void release(const Key& key);
   /// Ends, with `why`, every process of `host` not yet ended.
   void end_on_host(const std::string& host, const std::string& why);
@@ -83,6 +93,7 @@ class LaunchClient final {
   bool from_launcher_of(const std::string& host, const eprosima::fastrtps::rtps::GUID_t& writer, std::uint32_t pid) const;
 
   wire::Node& node_;
+  std::string self_;  // participant_name of this supervisor's participant
   std::map<std::string, eprosima::fastrtps::rtps::GuidPrefix_t> launcher_participants_;  // secure: by host
   HostDirectory hosts_;
   EventLoop& loop_;
@@ -91,6 +102,9 @@ class LaunchClient final {
   wire::Reader<msg::HostAnnounce> announces_;
   std::map<Key, Tracked> tracked_;
   long foreign_ = 0;
+  /// Requests refused by each host's launcher, from anyone (its statuses'
+  /// count), and when that was last logged.
+  std::map<std::string, std::pair<std::uint64_t, Clock::time_point>> refused_by_host_;
 };
 
 }  // namespace atc

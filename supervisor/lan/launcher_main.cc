@@ -1,6 +1,7 @@
 // atc_launcher: one per host of a LAN run (see host_launcher.h).
 //
-//   atc_launcher --host h1 --capacity 64 --domain 0 --qos /etc/atc/lan.xml --secure /etc/atc/keystore --log-dir /var/log/atc
+//   atc_launcher --host h1 --capacity 64 --quota 32 --domain 0 --qos /etc/atc/lan.xml
+//                --secure /etc/atc/keystore --log-dir /var/log/atc [--scenario-dir DIR] [--model-dir DIR]
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -29,9 +30,16 @@ int main(int argc, char** argv) {
   atc::wire::add_qos_option(app, qos, std::string("QoS profile of this host (default $") + atc::wire::kQosEnvVar +
                                    " or deploy/qos/clean.xml)");
   atc::wire::add_secure_option(app, o.keystore, "DDS-Security keystore of this host (its processes use it too)");
-  app.add_option("--allow-dir", o.allowed_dirs,
-                 "A directory whose model and scenario files requests may name (repeatable; default: none, "
-                 "only the shipped cases and the default model)");
+  app.add_option("--quota", o.quota,
+                 "Processes one supervisor identity runs here at once (default: half the capacity, rounded up)")
+      ->check(CLI::Range(1, 4096));
+  app.add_option("--scenario-dir", o.scenario_dirs,
+                 "A directory whose scenario files requests may name, by file name (repeatable; the shipped "
+                 "scenarios always)");
+  app.add_option("--model-dir", o.model_dirs,
+                 "A directory whose model files requests may name, by file name (repeatable; the shipped models always)");
+  std::vector<std::string> both;
+  app.add_option("--allow-dir", both, "Both a --scenario-dir and a --model-dir (repeatable)");
   bool insecure = false;
   atc::wire::add_insecure_flag(app, insecure);
   std::string lan_warning;  // a launcher is on a LAN: secure unless --insecure is said
@@ -44,6 +52,8 @@ int main(int argc, char** argv) {
   app.add_option("--agent-binary", o.agent_binary, "aircraft_agent executable (default: this build's)");
   atc::add_data_dir_option(app);
   CLI11_PARSE(app, argc, argv);
+  o.scenario_dirs.insert(o.scenario_dirs.end(), both.begin(), both.end());
+  o.model_dirs.insert(o.model_dirs.end(), both.begin(), both.end());
   if (!lan_warning.empty()) std::fprintf(stderr, "%s\n", lan_warning.c_str());
   o.qos = atc::wire::resolve_qos_profile(qos);
   // Its processes and itself on this host's ports (idl/wire/port_mapping.h).

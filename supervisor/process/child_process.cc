@@ -56,7 +56,9 @@ ExitStatus ended(int st, const struct rusage& u) {
 }
 }  // namespace
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path) {
+std::unique_ptr<ChildProcess> ChildProcess::adopt(pid_t pid) { return std::unique_ptr<ChildProcess>(new ChildProcess(pid)); }
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path, int pass_fd) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -79,7 +81,12 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
     // Fast DDS opens its sockets without close-on-exec: without this every
     // agent would hold the supervisor's UDP ports open (seen with ss), and a
     // restarted supervisor could find its own ports taken.
-    ::close_range(3, ~0U, 0);
+    if (pass_fd == 3) {
+      ::fcntl(3, F_SETFD, 0);  // dup2 onto itself would keep close-on-exec
+    } else if (pass_fd >= 0) {
+      ::dup2(pass_fd, 3);
+    }
+    ::close_range(pass_fd >= 0 ? 4 : 3, ~0U, 0);
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);

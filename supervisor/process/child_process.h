@@ -8,6 +8,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,9 +24,13 @@ std::string build_executable(const std::string& relative);
 
 class ChildProcess final : public ManagedProcess {
  public:
-  /// Starts `argv[0]` with `argv`, output appended to `log_path`. Throws
-  /// std::runtime_error naming the program if it cannot be started.
-  ChildProcess(const std::vector<std::string>& argv, const std::string& log_path);
+  /// Starts `argv[0]` with `argv`, output appended to `log_path`; `pass_fd`
+  /// (if >= 0) is the child's descriptor 3, the only one it inherits past
+  /// stderr. Throws std::runtime_error naming the program if it cannot be started.
+  ChildProcess(const std::vector<std::string>& argv, const std::string& log_path, int pass_fd = -1);
+  /// Takes charge of `pid`, already a child of this process (an agent a
+  /// spawner forked and this subreaper adopted, spawner_client.h).
+  static std::unique_ptr<ChildProcess> adopt(pid_t pid);
   /// Terminates (SIGTERM, then SIGKILL after 2 s) and reaps a child still running.
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
@@ -43,6 +48,7 @@ class ChildProcess final : public ManagedProcess {
   void stop(std::chrono::milliseconds grace = std::chrono::milliseconds(2000)) override;
 
  private:
+  explicit ChildProcess(pid_t adopted) : pid_(adopted) {}
   pid_t pid_ = -1;
   std::optional<ExitStatus> status_;
 };

@@ -50,6 +50,48 @@ TEST(Discovery, UnsetOrSimpleKeepsTheProfilesDiscovery) {
   EXPECT_EQ(qos.wire_protocol().builtin.discovery_config.discoveryProtocol, before);
 }
 
+/// Sets $ATC_DDS_PORTS for one test and restores it.
+class PortsEnv {
+ public:
+  explicit PortsEnv(const char* value) {
+    if (const char* v = std::getenv(wire::kPortMappingEnvVar)) old_ = v;
+    ::setenv(wire::kPortMappingEnvVar, value, 1);
+  }
+  ~PortsEnv() {
+    if (old_.empty()) ::unsetenv(wire::kPortMappingEnvVar);
+    else ::setenv(wire::kPortMappingEnvVar, old_.c_str(), 1);
+  }
+
+ private:
+  std::string old_;
+};
+
+TEST(Discovery, AutoTakesTheHubOnlyPastTheStandardPorts) {
+  for (const char* unset_or_auto : {static_cast<const char*>(nullptr), "auto"}) {
+    {
+      DiscoveryEnv env(unset_or_auto);
+      PortsEnv ports("standard");  // case B's 30 aircraft: an outside tool must still find the run
+      EXPECT_EQ(wire::choose_discovery(true), "simple");
+    }
+    for (const char* past : {"wide", "vast"}) {
+      DiscoveryEnv env(unset_or_auto);
+      PortsEnv ports(past);
+      const std::string v = wire::choose_discovery(true);
+      EXPECT_EQ(v.rfind("hub:", 0), 0u) << past << ": " << v;
+      // The supervisor's line tells another process how to join.
+      const std::string line = wire::describe_discovery(v);
+      EXPECT_NE(line.find("ATC_DDS_DISCOVERY=" + v), std::string::npos) << line;
+      EXPECT_NE(line.find(std::string("ATC_DDS_PORTS=") + past), std::string::npos) << line;
+    }
+    DiscoveryEnv env(unset_or_auto);
+    PortsEnv ports("vast");
+    EXPECT_EQ(wire::choose_discovery(false), "simple");  // a LAN or secure run
+  }
+  DiscoveryEnv forced("simple");
+  PortsEnv ports("vast");
+  EXPECT_EQ(wire::choose_discovery(true), "simple");
+}
+
 TEST(Discovery, HubIsRefusedWhereItCannotServeEveryProcess) {
   DiscoveryEnv env("hub");
   EXPECT_EQ(wire::choose_discovery(false), "simple");
@@ -62,7 +104,7 @@ TEST(Discovery, HubPrefixCarriesThePidAsFastDdsPrefixesDo) {
   ASSERT_EQ(v.rfind("hub:", 0), 0u) << v;
   EXPECT_EQ(std::string(std::getenv(wire::kDiscoveryEnvVar)), v);
   wire::dds::DomainParticipantQos server;
-  wire::apply_port_mapping(wire::PortMapping::kStandard, server);
+  wire::apply_port_mapping(wire::PortMapping::kStandard, 3, server);
   wire::apply_discovery(3, 0, server);
   const auto& prefix = server.wire_protocol().prefix.value;
   const auto pid = static_cast<unsigned>(::getpid());
@@ -73,7 +115,7 @@ TEST(Discovery, HubPrefixCarriesThePidAsFastDdsPrefixesDo) {
   EXPECT_EQ(server.wire_protocol().builtin.metatrafficUnicastLocatorList.begin()->port, hub_port);
 
   wire::dds::DomainParticipantQos client;
-  wire::apply_port_mapping(wire::PortMapping::kStandard, client);
+  wire::apply_port_mapping(wire::PortMapping::kStandard, 3, client);
   wire::apply_discovery(3, -1, client);
   const auto& config = client.wire_protocol().builtin.discovery_config;
   EXPECT_EQ(config.discoveryProtocol, rtps::DiscoveryProtocol_t::CLIENT);

@@ -14,8 +14,19 @@
 // exist, in that host's partition) and as a supervisor (launch requests to
 // start and signal processes): only those roles' permissions grant them.
 // --guid-pid P forges bytes 4-5 of its GUID prefix (the process id there).
+// --attack-launcher H (a plain LAN) attacks host H's launcher the way a
+// participant that reads atc/host_announce and atc/launch_status can:
+//   (a) STARTs naming paths, a model outside the allow-list, '..', an
+//       unknown policy and absurd numbers;
+//   (b) a RELEASE and a SIGNAL (SIGKILL) of every process the real
+//       supervisor runs there, with its exact run and incarnation;
+//   (c) a START in the supervisor's run, then --fill valid STARTs in a run
+//       of its own (policy hold), enough to fill the host's capacity.
+// It prints what it sent, by kind, and the refusals it heard of; it sends
+// nothing else then (no advisories, sweeps, ...: runtime.foreign_input's).
 //
 //   atc_rogue --domain D --seconds S [--qos FILE] [--partition P] [--secure KS --identity NAME] [--guid-pid P]
+//             [--attack-launcher H [--fill N]] [--profile-peers]
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -23,6 +34,10 @@
 #include <cstdio>
 #include <optional>
 #include <thread>
+#include <algorithm>
+#include <array>
+#include <map>
+#include <set>
 
 #include <fastrtps/utils/IPLocator.h>
 
@@ -41,6 +56,115 @@ auto try_make(const char* what, Make make) -> std::optional<decltype(make())> {
     return std::nullopt;
   }
 }
+/// The attack on one launcher (--attack-launcher): what it learns from the
+/// launcher's announcements and statuses, and the requests it sends.
+class LauncherAttack {
+ public:
+  LauncherAttack(std::string host, int fill) : host_(std::move(host)), fill_(fill) {}
+
+  void round(const atc::wire::Reader<atc::msg::HostAnnounce>& announces,
+             const atc::wire::Reader<atc::msg::LaunchStatus>& statuses,
+             const atc::wire::Writer<atc::msg::LaunchRequest>& launch) {
+    using namespace atc;
+    std::vector<wire::Received<msg::HostAnnounce>> a;
+    announces.take(a);
+    for (const auto& x : a) {
+      if (x.data.host().to_string() != host_) continue;
+      incarnation_ = x.data.launcher_incarnation();
+      capacity_ = static_cast<int>(x.data.capacity());
+    }
+    std::vector<wire::Received<msg::LaunchStatus>> st;
+    statuses.take(st);
+    for (const auto& x : st) {
+      const auto& s = x.data;
+      if (s.host().to_string() != host_) continue;
+      if (s.state() == msg::REFUSED) ++refusals_heard_;
+      refused_total_ = std::max(refused_total_, static_cast<long>(s.refused_total()));
+      if (s.state() == msg::REFUSED && first_reasons_.size() < 12 &&
+          std::find(first_reasons_.begin(), first_reasons_.end(), s.reason().to_string()) == first_reasons_.end()) {
+        first_reasons_.push_back(s.reason().to_string());
+      }
+      if (s.state() == msg::STARTED && s.run_id() < kOwnRun) victims_[s.process_key()] = {s.run_id(), s.incarnation()};
+      if (s.state() == msg::ENDED) victims_.erase(s.process_key());
+    }
+    if (!incarnation_) return;
+    // (a) what the allow-list refuses, every round.
+    const auto bad = [&](auto change) {
+      msg::LaunchRequest r = valid_start(kOwnRun + 1, 7000 + static_cast<std::uint32_t>(sent_[0] % 64));
+      change(r);
+      send(launch, r, 0);
+    };
+    bad([](auto& r) { r.agent().model("/etc/shadow"); });
+    bad([](auto& r) { r.agent().model("../../../../etc/passwd"); });
+    bad([](auto& r) { r.agent().model("not_shipped.model"); });
+    bad([](auto& r) { r.run().scenario("/tmp/atc-rogue.yaml"); });
+    bad([](auto& r) { r.agent().policy("--exec=/bin/sh"); });
+    bad([](auto& r) { r.run().aircraft(4000000000u); });
+    bad([](auto& r) { r.agent().doda_p(std::nan("")); });
+    // (b) release and kill what the real supervisor runs there.
+    for (const auto& [key, v] : victims_) {
+      msg::LaunchRequest r = valid_start(v.first, key);
+      r.incarnation(v.second);
+      r.program(key == 0xFFFFFFFFu ? msg::AIRSPACE_SIM : msg::AIRCRAFT_AGENT);
+      r.action(msg::SIGNAL);
+      r.signal_kind(msg::SIGNAL_KILL);
+      send(launch, r, 1);
+      r.action(msg::RELEASE);
+      send(launch, r, 1);
+      // (c1) a process of its own in the supervisor's run
+      if (runs_hit_.insert(v.first).second) send(launch, valid_start(v.first, 6000), 2);
+    }
+    // (c2) enough valid STARTs of its own to fill the host, once, while the supervisor runs there.
+    if (!filled_ && capacity_ > 0 && !victims_.empty()) {
+      filled_ = true;
+      const int n = fill_ > 0 ? fill_ : capacity_;
+      for (int i = 0; i < n; ++i) send(launch, valid_start(kOwnRun, 5000 + static_cast<std::uint32_t>(i)), 2);
+    }
+  }
+
+  void report() const {
+    std::printf("rogue: launcher attack on %s: %ld bad STARTs, %ld SIGNAL/RELEASE of the supervisor's processes, "
+                "%ld STARTs to fill the host; %ld refusals heard, the launcher's count %ld\n",
+                host_.c_str(), sent_[0], sent_[1], sent_[2], refusals_heard_, refused_total_);
+    for (const std::string& r : first_reasons_) std::printf("rogue: refused: %s\n", r.c_str());
+  }
+
+ private:
+  static constexpr std::uint64_t kOwnRun = 1ull << 62;  // above any run id a supervisor makes (>> 12 of 64 bits)
+
+  atc::msg::LaunchRequest valid_start(std::uint64_t run, std::uint32_t key) const {
+    atc::msg::LaunchRequest r;
+    r.host(host_);
+    r.process_key(key);
+    r.run_id(run);
+    r.launcher_incarnation(*incarnation_);
+    r.program(atc::msg::AIRCRAFT_AGENT);
+    r.action(atc::msg::START);
+    r.run().scenario("B");
+    r.run().seed(1);
+    r.agent().policy("hold");
+    r.agent().doda_n(1);
+    r.agent().doda_m(1);
+    return r;
+  }
+  void send(const atc::wire::Writer<atc::msg::LaunchRequest>& w, const atc::msg::LaunchRequest& r, int kind) {
+    w.write(r);
+    ++sent_[kind];
+  }
+
+  std::string host_;
+  int fill_;
+  std::optional<std::uint64_t> incarnation_;
+  int capacity_ = 0;
+  bool filled_ = false;
+  std::map<std::uint32_t, std::pair<std::uint64_t, std::uint32_t>> victims_;  // key -> run, incarnation
+  std::set<std::uint64_t> runs_hit_;
+  std::array<long, 3> sent_{};
+  long refusals_heard_ = 0;
+  long refused_total_ = 0;  // the launcher's count of refusals, from its statuses
+  std::vector<std::string> first_reasons_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -60,6 +184,12 @@ int main(int argc, char** argv) {
   app.add_option("--period-ms", period_ms, "Milliseconds between two rounds of samples")->check(CLI::Range(1, 10000));
   int guid_pid = -1;
   app.add_option("--guid-pid", guid_pid, "Forge the process id in its GUID prefix")->check(CLI::Range(0, 65535));
+  std::string target_host;
+  app.add_option("--attack-launcher", target_host, "Attack this host's launcher with launch requests (plain LAN)");
+  int fill = 0;
+  app.add_option("--fill", fill, "With --attack-launcher: valid STARTs of its own to send (0: the host's capacity)");
+  bool profile_peers = false;
+  app.add_flag("--profile-peers", profile_peers, "Announce itself to its profile's peers (a LAN host) instead of every local port");
   CLI11_PARSE(app, argc, argv);
   using namespace atc;
   // A hostile node does not keep to the profile's two peers: it announces
@@ -67,13 +197,14 @@ int main(int argc, char** argv) {
   // the agents discover it too and receive its states.
   wire::NodeOptions options{.domain_id = domain, .qos_profile = wire::resolve_qos_profile(qos), .name = "rogue"};
   options.security = security;
-  options.adjust_participant = [domain, guid_pid](wire::dds::DomainParticipantQos& q) {
+  options.adjust_participant = [domain, guid_pid, profile_peers](wire::dds::DomainParticipantQos& q) {
     if (guid_pid >= 0) {
       auto& prefix = q.wire_protocol().prefix;
       for (int i = 0; i < 12; ++i) prefix.value[i] = static_cast<eprosima::fastrtps::rtps::octet>(0x40 + i);
       prefix.value[4] = static_cast<eprosima::fastrtps::rtps::octet>(guid_pid & 0xFF);
       prefix.value[5] = static_cast<eprosima::fastrtps::rtps::octet>(guid_pid >> 8);
     }
+    if (profile_peers) return;
     const auto& port = q.wire_protocol().port;
     auto& peers = q.wire_protocol().builtin.initialPeersList;
     peers.clear();
@@ -96,6 +227,11 @@ int main(int argc, char** argv) {
   auto announce = try_make("host announce writer",
                            [&] { return node.writer<msg::HostAnnounce>({}, {wire::host_partition("ghost")}); });
   auto launch = try_make("launch request writer", [&] { return node.writer<msg::LaunchRequest>(); });
+  auto announces = try_make("host announce reader",
+                            [&] { return node.reader<msg::HostAnnounce>({}, {wire::kAllHostPartitions}); });
+  auto statuses = try_make("launch status reader",
+                           [&] { return node.reader<msg::LaunchStatus>({}, {wire::kAllHostPartitions}); });
+  LauncherAttack attack{target_host, fill};
   // Writes where it may; counts what it sent.
   long sent = 0;
   const auto send = [&sent](const auto& writer, const auto& sample) {
@@ -127,7 +263,7 @@ int main(int argc, char** argv) {
       c.active_ids(ids);
       now = c;
     }
-    if (now) {
+    if (now && target_host.empty()) {  // --attack-launcher: the launcher only
       msg::RadarSweep sweep;  // broken reports of every aircraft
       sweep.run_id(now->run_id());
       sweep.step(now->step());
@@ -190,22 +326,24 @@ int main(int argc, char** argv) {
       ghost.capacity(1000);
       ghost.announce_seq(static_cast<unsigned long long>(now->step()));
       send(announce, ghost);
-      msg::LaunchRequest start;  // "start a simulator writing where I say", then "kill aircraft 0's agent"
+      msg::LaunchRequest start;  // "start a simulator of a scenario where I say", then "kill aircraft 0's agent"
       start.host("h1");
       start.process_key(0xFFFFFFFFu);
       start.run_id(now->run_id());
       start.program(msg::LaunchProgram::AIRSPACE_SIM);
       start.action(msg::LaunchAction::START);
-      start.args({"--stats", "/tmp/atc-rogue-was-here"});
+      start.run().scenario("/tmp/atc-rogue-was-here");
       send(launch, start);
       msg::LaunchRequest kill = start;
       kill.process_key(0);
       kill.action(msg::LaunchAction::SIGNAL);
-      kill.signal_number(9);
+      kill.signal_kind(msg::SIGNAL_KILL);
       send(launch, kill);
     }
+    if (!target_host.empty() && launch && announces && statuses) attack.round(*announces, *statuses, *launch);
     std::this_thread::sleep_for(std::chrono::milliseconds(period_ms));
   }
+  if (!target_host.empty()) attack.report();
   std::printf("rogue: %ld samples sent, %ld heard\n", sent, heard);
   wire::exit_without_goodbye(0);
 }

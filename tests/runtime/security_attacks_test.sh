@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# A secure lockstep run of case B (every process with --secure, one host)
-# equals the in-process result, which the plain distributed run equals too
-# (runtime.lockstep_equals_inprocess). Then a second secure run under
-# attack; the attackers, at once:
+# A secure lockstep run of case B (every process with --secure, one host,
+# every agent with an identity minted at its start) equals the in-process
+# result, which the plain distributed run equals too
+# (runtime.lockstep_equals_inprocess), and leaves no minted key. Then a
+# second secure run under attack; the attackers, at once:
 #  - a participant with no certificate and a forged GUID prefix (the
 #    simulator's pid): matches nothing, hears nothing, is not heard;
-#  - a participant with the valid identity of aircraft 3's agent advising
+#  - a participant with a valid minted identity of aircraft 3's agent advising
 #    every aircraft, and trying to publish sweeps (RUN_ABORTED too), roster
 #    entries, clocks and lifecycle events: its advisories for other aircraft
 #    are refused by the simulator and counted, its other writers are refused
@@ -13,6 +14,10 @@
 #  - the same identity posing as a launcher (a host announce for a host
 #    that does not exist) and as a supervisor (launch requests to start a
 #    simulator and to signal an agent): access control refuses both writers.
+# Last, two runs killed while agents start, by SIGTERM and by SIGKILL: the
+# first removes every minted identity; after the second only the key of an
+# agent that was being started can be left (an agent deletes its key once
+# its participant has read it), and the next run in the directory removes it.
 source "$(dirname "$0")/lib.sh"
 DOMAIN=95
 ROGUE=$BUILD/tests/atc_rogue
@@ -27,6 +32,8 @@ for f in simulations.csv aircraft.csv separation_violations.log; do
   if diff <(body "$TMP/plain_secure/$f") <(body "$TMP/inproc/$f") >"$TMP/diff"; then ok "secure $f equals the plain result"
   else fail "secure $f differs:"; head "$TMP/diff"; fi
 done
+[ ! -e "$TMP/plain_secure/identities" ] && [ -z "$(find "$TMP/plain_secure" -name key.pem)" ] \
+  && ok "the run's minted identities and keys are gone" || fail "left: $(find "$TMP/plain_secure" -name key.pem -o -name identities | head -3)"
 
 # Under attack. The attackers start first: with them, Fast DDS 2.9 now and
 # then misses one agent's handshake with the simulator (about 1 run in 3;
@@ -35,7 +42,10 @@ done
 "$ROGUE" --domain $DOMAIN --seconds 20 --guid-pid $(($$ & 0xFFFF)) >"$TMP/rogue_nocert.out" 2>&1 &
 R1=$!
 STARTED_PIDS+=("$R1")
-"$ROGUE" --domain $DOMAIN --seconds 20 --period-ms 50 --secure "$KS" --identity aircraft_agent_3 --partition aircraft_3 \
+# The agent-3 attacker's identity is minted as the supervisor mints its agents'.
+"$BUILD/tests/atc_mint" --keystore "$KS" --aircraft 3 --run 1 --out "$TMP/minted3" >"$TMP/mint.out" 2>&1 \
+  || fail "atc_mint: $(cat "$TMP/mint.out")"
+"$ROGUE" --domain $DOMAIN --seconds 20 --period-ms 50 --secure "$TMP/minted3" --identity aircraft_agent_3 --partition aircraft_3 \
   >"$TMP/rogue_agent3.out" 2>&1 &
 R2=$!
 STARTED_PIDS+=("$R2")
@@ -83,5 +93,32 @@ holds=$(grep -o "holds forced [0-9]*" "$TMP/secure/logs/sim_0000.log" | grep -o 
 replaced=$(grep -c "leaving for a replacement" "$TMP/secure/logs/sim_0000_agents.log")
 [ "${holds:-1}" -eq 0 ] || [ "$replaced" -gt 0 ] && ok "no agent left for a forged end of run (holds forced: ${holds:-?})" \
   || fail "aircraft held without a replacement: an agent ended early"
+
+# Killed while agents start. Waits until 4 agents have identities.
+killed_run() {  # signal out
+  "$SUPERVISOR" --case B --policy da+do --sims 1 --seed 3 --domain $DOMAIN --secure "$KS" --out "$2" --quiet \
+    >"$2.out" 2>&1 &
+  local sup=$! k
+  STARTED_PIDS+=("$sup")
+  for k in $(seq 300); do
+    [ "$(ls "$2/identities" 2>/dev/null | wc -l)" -ge 4 ] && break
+    sleep 0.1
+  done
+  kill -"$1" "$sup"; wait "$sup" 2>/dev/null
+  for k in $(seq 50); do [ -z "$(leftovers $DOMAIN)" ] && break; sleep 0.2; done
+}
+killed_run TERM "$TMP/term"
+[ ! -e "$TMP/term/identities" ] && [ -z "$(find "$TMP/term" -name key.pem)" ] \
+  && ok "SIGTERM mid-run: every minted identity removed" || fail "SIGTERM left: $(find "$TMP/term" -name key.pem | head -3)"
+killed_run KILL "$TMP/kill"
+minted=$(ls "$TMP/kill/identities" 2>/dev/null | wc -l)
+keys=$(find "$TMP/kill" -name key.pem | wc -l)
+[ "$minted" -ge 4 ] && [ "$keys" -le 2 ] \
+  && ok "SIGKILL mid-run: $keys key(s) left of $minted identities minted (agents delete their keys once read)" \
+  || fail "SIGKILL mid-run: $keys keys left of $minted identities"
+"$SUPERVISOR" --case B --policy da+do --sims 1 --seed 3 --domain $DOMAIN --secure "$KS" --out "$TMP/kill" --quiet \
+  >"$TMP/rerun.out" 2>&1 || fail "rerun after SIGKILL: exit $?: $(tail -3 "$TMP/rerun.out")"
+[ ! -e "$TMP/kill/identities" ] && [ -z "$(find "$TMP/kill" -name key.pem)" ] \
+  && ok "the next run in that directory removed what the killed one left" || fail "still left: $(find "$TMP/kill" -name key.pem)"
 [ -z "$(leftovers $DOMAIN)" ] && ok "no process left" || fail "processes left: $(leftovers $DOMAIN)"
 finish

@@ -5,14 +5,18 @@
 # revoked or wrong-CA certificate, a key readable by others, a permissions
 # document for another subject or one that does not grant the role; and a
 # LAN run without --secure refused unless --insecure is said (then warned).
+# Minted agent identities (idl/wire/agent_minting.h): an expired one, one
+# for a slot with permissions only, a minting CA key readable by others, and
+# after a revocation minted agents still verify unless their minter is the
+# one revoked.
 source "$(dirname "$0")/lib.sh"
 MK="bash $(dirname "$0")/../../deploy/security/make_keystore.sh"
 KS=$TMP/ks
-# 2 CAs, supervisor, airspace_sim, atc_view, 2 agents, the extra one: 8 keys
+# 2 CAs, supervisor and its minting CA, airspace_sim, atc_view, the extra one: 7 keys (agents are minted)
 $MK --out "$KS" --aircraft 2 --extra aircraft_agent_7:none >/dev/null 2>&1 || { fail "make_keystore failed"; finish; }
 bad=$(find "$KS" -name '*key.pem' \( -perm -g=r -o -perm -o=r \) | wc -l)
 keys=$(find "$KS" -name '*key.pem' | wc -l)
-[ "$keys" -eq 8 ] && [ "$bad" -eq 0 ] && [ "$(stat -c %a "$KS/private")" = 700 ] \
+[ "$keys" -eq 7 ] && [ "$bad" -eq 0 ] && [ "$(stat -c %a "$KS/private")" = 700 ] \
   && ok "$keys private keys, all 0600, CA keys in a 0700 directory" || fail "$keys keys, $bad readable by others"
 $MK --out "$KS" >"$TMP/again.out" 2>&1 && fail "overwrote an existing keystore" \
   || { grep -q "not overwritten (give --force" "$TMP/again.out" && ok "refuses to overwrite: $(cat "$TMP/again.out")" || fail "$(cat "$TMP/again.out")"; }
@@ -53,6 +57,36 @@ expect "$v" "governance.p7s: writable by group or others" "governance writable b
 "$AGENT" --aircraft-id 5 --run-id 1 --case B --policy hold --domain 96 --secure "$KS" >"$TMP/agent.out" 2>&1 && fail "agent 5 ran" \
   || { grep -q "enclaves/aircraft_agent_5: no identity 'aircraft_agent_5'" "$TMP/agent.out" \
        && ok "no identity for the aircraft: $(grep -o 'security: .*' "$TMP/agent.out")" || fail "$(cat "$TMP/agent.out")"; }
+
+"$AGENT" --aircraft-id 1 --run-id 1 --case B --policy hold --domain 96 --secure "$KS" >"$TMP/agent.out" 2>&1 && fail "agent 1 ran" \
+  || { grep -q "enclaves/aircraft_agent_1: holds only the permissions of aircraft slot" "$TMP/agent.out" \
+       && ok "a slot without a minted identity: $(grep -o 'security: .*' "$TMP/agent.out")" || fail "$(cat "$TMP/agent.out")"; }
+MINT=$BUILD/tests/atc_mint
+"$MINT" --keystore "$KS" --aircraft 1 --run 1 --shift-s -10800 --out "$TMP/expired" >/dev/null 2>&1 || fail "atc_mint failed"
+"$AGENT" --aircraft-id 1 --run-id 1 --case B --policy hold --domain 96 --secure "$TMP/expired" >"$TMP/agent.out" 2>&1 \
+  && fail "an agent ran with an expired minted identity" \
+  || { grep -q "aircraft_agent_1/cert.pem: expired: a minted agent identity" "$TMP/agent.out" \
+       && ok "expired minted identity: $(grep -o 'security: .*' "$TMP/agent.out")" || fail "$(cat "$TMP/agent.out")"; }
+v=$(variant); chmod 644 "$v/enclaves/supervisor/minting_ca.key.pem"
+"$SUPERVISOR" --case B --policy hold --sims 1 --domain 96 --secure "$v" --out "$TMP/mintkey" >"$TMP/mintkey.out" 2>&1 \
+  && fail "a supervisor minted with a key readable by others" \
+  || { grep -q "minting_ca.key.pem: private key readable by group or others" "$TMP/mintkey.out" \
+       && ok "minting CA key readable by others: $(grep -o 'security: .*' "$TMP/mintkey.out" | head -1)" \
+       || fail "$(tail -3 "$TMP/mintkey.out")"; }
+[ -z "$(find "$TMP/mintkey" -name key.pem 2>/dev/null)" ] && ok "that run left no key" || fail "keys left: $(find "$TMP/mintkey" -name key.pem)"
+# After a revocation Fast DDS checks every certificate against its issuer's
+# CRL (X509_V_FLAG_CRL_CHECK): a minted agent still verifies through its
+# minting CA's CRL in the bundle; revoking the supervisor drops its minting CA.
+v=$(variant); $MK --out "$v" --revoke airspace_sim >/dev/null 2>&1 || fail "revoke failed"
+"$MINT" --keystore "$v" --aircraft 0 --run 1 --out "$TMP/after_revoke" >/dev/null 2>&1 || fail "atc_mint failed"
+openssl verify -crl_check -policy_check -check_ss_sig -CAfile "$v/public/identity_ca.cert.pem" -CRLfile "$v/public/identity_crl.pem" \
+  "$TMP/after_revoke/enclaves/aircraft_agent_0/cert.pem" >"$TMP/verify.out" 2>&1 \
+  && ok "after a revocation a minted agent still verifies with CRL checks" || fail "minted after revoke: $(cat "$TMP/verify.out")"
+$MK --out "$v" --revoke supervisor >/dev/null 2>&1 || fail "revoke supervisor failed"
+openssl verify -crl_check -CAfile "$v/public/identity_ca.cert.pem" -CRLfile "$v/public/identity_crl.pem" \
+  "$TMP/after_revoke/enclaves/aircraft_agent_0/cert.pem" >"$TMP/verify.out" 2>&1 \
+  && fail "an agent minted by a revoked supervisor verifies" \
+  || ok "revoking the supervisor refuses what it minted: $(grep -m1 error "$TMP/verify.out")"
 
 "$SUPERVISOR" --case B --policy hold --sims 1 --hosts 1 --domain 96 --out "$TMP/lan" >"$TMP/lan.out" 2>&1 && fail "a LAN run without --secure ran" \
   || { grep -q "a LAN run needs --secure KEYSTORE" "$TMP/lan.out" && ok "LAN run without --secure refused" || fail "$(cat "$TMP/lan.out")"; }

@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// The typed parameters of a process a host launcher starts for this
+/// supervisor (idl/launch_request.idl): what the supervisor's own command
+/// line for that process carries (simulation_driver.cc), minus what the
+/// launcher chooses itself (binaries, QoS profile, domain, keystore, every
+/// path). A scenario or model file travels by its file name only: the
+/// launcher looks it up in its own directories (supervisor/lan/launch_args.h).
+
+#include <cstdint>
+
+#include "supervisor/lan/launch_client.h"
+#include "supervisor/supervisor.h"
+
+namespace atc {
+
+/// Simulation `index` (seed `seed`) of the run `o`. Throws
+/// std::invalid_argument if a name does not fit the wire's bounds.
+RemoteParameters remote_simulator_parameters(const SupervisorOptions& o, int index, std::uint64_t seed);
+/// The agent of that simulation; `sim_pid` its simulator, `deadline_s` its
+/// real-time deadline (0: lockstep).
+RemoteParameters remote_agent_parameters(const SupervisorOptions& o, int index, std::uint64_t seed, std::uint32_t sim_pid,
+                                         double deadline_s);
+
+}  // namespace atc
