@@ -18,6 +18,8 @@
 #include <ctime>
 #include <functional>
 
+#include "idl/wire/openssl_handles.h"
+
 namespace atc::wire {
 namespace {
 
@@ -27,24 +29,12 @@ namespace fs = std::filesystem;
   throw WireError("security: " + file.string() + ": " + why);
 }
 
-template <typename T, void (*Free)(T*)>
-struct Deleter {
-  void operator()(T* p) const { Free(p); }
-};
-using X509Ptr = std::unique_ptr<X509, Deleter<X509, X509_free>>;
-using BioPtr = std::unique_ptr<BIO, Deleter<BIO, BIO_free_all>>;
-using KeyPtr = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
-using ExtPtr = std::unique_ptr<X509_EXTENSION, Deleter<X509_EXTENSION, X509_EXTENSION_free>>;
-using BnPtr = std::unique_ptr<BIGNUM, Deleter<BIGNUM, BN_free>>;
-
-std::string openssl_reason() {
-  const unsigned long e = ERR_get_error();
-  ERR_clear_error();
-  if (e == 0) return "";
-  char buf[256];
-  ERR_error_string_n(e, buf, sizeof buf);
-  return std::string(" (") + buf + ")";
-}
+using ossl::X509Ptr;
+using ossl::BioPtr;
+using ossl::KeyPtr;
+using ossl::ExtPtr;
+using ossl::BnPtr;
+std::string openssl_reason() { return ossl::last_error(); }
 
 BioPtr open_for_reading(const fs::path& file) {
   BioPtr bio(BIO_new_file(file.c_str(), "r"));

@@ -16,6 +16,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "idl/wire/openssl_handles.h"
+
 namespace atc::wire {
 namespace {
 
@@ -25,25 +27,14 @@ namespace fs = std::filesystem;
   throw WireError("security: " + file.string() + ": " + why);
 }
 
-template <typename T, void (*Free)(T*)>
-struct Deleter {
-  void operator()(T* p) const { Free(p); }
-};
-using X509Ptr = std::unique_ptr<X509, Deleter<X509, X509_free>>;
-using BioPtr = std::unique_ptr<BIO, Deleter<BIO, BIO_free_all>>;
-using KeyPtr = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
-using CrlPtr = std::unique_ptr<X509_CRL, Deleter<X509_CRL, X509_CRL_free>>;
-using Pkcs7Ptr = std::unique_ptr<PKCS7, Deleter<PKCS7, PKCS7_free>>;
-using StorePtr = std::unique_ptr<X509_STORE, Deleter<X509_STORE, X509_STORE_free>>;
-
-std::string openssl_reason() {
-  const unsigned long e = ERR_get_error();
-  ERR_clear_error();
-  if (e == 0) return "";
-  char buf[256];
-  ERR_error_string_n(e, buf, sizeof buf);
-  return std::string(" (") + buf + ")";
-}
+using ossl::X509Ptr;
+using ossl::BioPtr;
+using ossl::KeyPtr;
+using ossl::CrlPtr;
+using ossl::Pkcs7Ptr;
+using ossl::StorePtr;
+using ossl::Deleter;
+std::string openssl_reason() { return ossl::last_error(); }
 
 /// A keystore file: present, a regular file, and not writable by others
 /// (anyone who can rewrite it can change the policy or the identity).
