@@ -44,7 +44,7 @@ std::string encode(const Request& r) {
 
 std::string encode(const Reply& r) {
   if (r.ok()) return "started " + std::to_string(r.id) + " " + std::to_string(r.pid) + "\n";
-  std::string why = r.refused;
+  std::string why = r.refused.substr(0, kMaxReplyBytes - 64);  // the rest of the line fits in 64
   for (char& c : why) c = c == '\n' ? ' ' : c;  // one line
   return "refused " + std::to_string(r.id) + " " + why + "\n";
 }
@@ -113,9 +113,9 @@ std::string send_message(int socket, std::string_view bytes, int fd) {
   return std::string("sendmsg: ") + (n < 0 ? std::strerror(errno) : "short write");
 }
 
-Received receive_message(int socket) {
+Received receive_message(int socket, std::size_t max_bytes) {
   Received r;
-  r.bytes.resize(kMaxMessageBytes + 1);  // one more: a longer datagram shows as truncated
+  r.bytes.resize(max_bytes + 1);  // one more: a longer datagram shows as truncated
   struct iovec io {r.bytes.data(), r.bytes.size()};
   struct msghdr m {};
   m.msg_iov = &io;
@@ -150,7 +150,7 @@ Received receive_message(int socket) {
     return r;
   }
   r.bytes.resize(static_cast<std::size_t>(n));
-  if ((m.msg_flags & MSG_TRUNC) != 0) r.error = "datagram longer than " + std::to_string(kMaxMessageBytes) + " bytes";
+  if ((m.msg_flags & MSG_TRUNC) != 0) r.error = "datagram longer than " + std::to_string(max_bytes) + " bytes";
   if ((m.msg_flags & MSG_CTRUNC) != 0) r.error = "more than 4 descriptors attached";
   return r;
 }

@@ -24,6 +24,7 @@
 namespace atc::spawn {
 
 inline constexpr std::size_t kMaxMessageBytes = 64 * 1024;
+inline constexpr std::size_t kMaxReplyBytes = 4096;  // a refusal's text is cut to fit
 inline constexpr std::size_t kMaxArgs = 512;
 
 struct Request {
@@ -57,7 +58,7 @@ struct Received {
   std::string bytes;
   std::vector<int> fds;
 };
-/// Blocks for the next datagram (retries EINTR).
-Received receive_message(int socket);
+/// Blocks for the next datagram of at most `max_bytes` (retries EINTR).
+Received receive_message(int socket, std::size_t max_bytes = kMaxMessageBytes);
 
 }  // namespace atc::spawn

@@ -106,7 +106,8 @@ std::unique_ptr<ChildProcess> SpawnerClient::start(const std::vector<std::string
       lost(fmt("did not answer within %d s", kReplyTimeoutMs / 1000));
       continue;
     }
-    const spawn::Received m = spawn::receive_message(channel_);
+    // A reply is one short line: no 64 KB buffer for each agent started.
+    const spawn::Received m = spawn::receive_message(channel_, spawn::kMaxReplyBytes);
     for (int fd : m.fds) ::close(fd);
     if (m.closed || !m.error.empty()) {
       lost(m.closed ? "ended before answering" : "could not be read (" + m.error + ")");

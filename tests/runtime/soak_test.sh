@@ -13,9 +13,13 @@ SOAK=$BUILD/supervisor/atc_soak
 # 14 -> 20 MB in one CI run (312 KB/min over 4 samples), in another less, so
 # this short soak samples every 10 s and fails only on gross growth (the
 # advisory-history leak found earlier grew ~16 MB/min). The 300 KB/min line
-# is held by the hour-long soak (results/soak: +34 KB/min).
+# is held by the hour-long soak (results/soak). The limit is per minute but
+# the growth is per simulation (13-36 KB each, in a Fast DDS thread's arena:
+# results/soak/README.md), and forked agents run 4-5x more simulations a
+# minute than exec'd ones did (65 a minute here), so the line that catches
+# that gross leak is 4000 KB/min, not the 2000 set for exec'd agents.
 "$SOAK" --duration 120 --case B --aircraft 12 --policy baseline --faults kill,stop,loss --fault-every 15 --netns \
-  --report-every 10 --max-rss-slope 2000 --domain 100 --out "$TMP/soak" >"$TMP/soak.out" 2>&1 &
+  --report-every 10 --max-rss-slope 4000 --domain 100 --out "$TMP/soak" >"$TMP/soak.out" 2>&1 &
 S=$!
 STARTED_PIDS+=("$S")
 wait "$S"; code=$?
