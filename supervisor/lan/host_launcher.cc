@@ -23,6 +23,7 @@
 #include "idl/wire/reader_events.h"
 #include "supervisor/process/child_process.h"
 #include "supervisor/process/event_loop.h"
+#include "supervisor/process/spawner_client.h"
 #include "supervisor/lan/launch_args.h"
 #include "supervisor/lan/launch_client.h"
 
@@ -76,6 +77,19 @@ class Launcher {
     // this host's minting CA (idl/wire/agent_minting.h), in its log directory.
     minter_ = std::make_unique<wire::AgentMinter>(o.keystore, wire::launcher_identity(o.host),
                                                   fs::path(o.log_dir) / "identities");
+    // Agents are forked from a spawner that keeps the libraries, and each
+    // scenario and model it was asked for, loaded (spawner_client.h); an
+    // agent binary of the operator's own is exec'd. Also makes this process
+    // the agents' subreaper, so they stay its children to wait and signal.
+    if (o.agent_binary.empty()) {
+      spawner_ = std::make_unique<SpawnerClient>(
+          SpawnerConfig{.agent_binary = config_.agent_binary,
+                        .preload_args = {},  // each run's scenario and model loaded on its first request
+                        .shown_args = {"--domain", std::to_string(o.domain)},
+                        .log_path = (fs::path(o.log_dir) / "spawner.log").string(),
+                        .who = "atc_launcher " + o.host});
+      log(fmt("agent start: fork, from a spawner (pid %d; --agent-binary to exec each)", static_cast<int>(spawner_->pid())));
+    }
     // Differs per start on any host: supervisors ignore a restarted
     // launcher's old processes, and it ignores requests for its old self.
     incarnation_ = CounterRng::derive_key(static_cast<std::uint64_t>(::getpid()), RngPurpose::kSeedDerivation,
@@ -352,7 +366,9 @@ class Launcher {
     }
     try {
       fs::create_directories(config_.run_dir);
-      Child c{principal, writer, r, std::make_unique<ChildProcess>(command.argv, command.log_file)};
+      Child c{principal, writer, r,
+              r.program() == msg::AIRCRAFT_AGENT && spawner_ ? spawner_->start(command.argv, command.log_file)
+                                                             : std::make_unique<ChildProcess>(command.argv, command.log_file)};
       log(fmt("started %s for run %llu, key %u.%u (pid %d) for %s", r.program() == msg::AIRSPACE_SIM ? "airspace_sim" : "aircraft_agent",
               static_cast<unsigned long long>(r.run_id()), r.process_key(), r.incarnation(), c.process->pid(),
               principal.c_str()));
@@ -428,6 +444,7 @@ class Launcher {
   }
 
   void reap() {
+    if (spawner_) spawner_->check();  // a dead spawner is said when seen, and restarted
     for (auto it = children_.begin(); it != children_.end();) {
       if (it->second.process->poll()) {
         publish(it->second.start, it->first.first, msg::ENDED, &it->second, "");
@@ -448,6 +465,7 @@ class Launcher {
   const int quota_;
   LauncherConfig config_;
   std::unique_ptr<wire::AgentMinter> minter_;  // off without a keystore (or a minting CA)
+  std::unique_ptr<SpawnerClient> spawner_;     // null with --agent-binary: agents are exec'd
   wire::Node* node_ = nullptr;
   std::uint64_t incarnation_ = 0;
   std::uint64_t announce_seq_ = 0;

@@ -71,7 +71,7 @@ grep -qE "rogue: launcher attack on h2: [1-9][0-9]* bad STARTs, [1-9][0-9]* SIGN
   "$TMP/rogue.out" && ok "$(grep 'launcher attack' "$TMP/rogue.out")" || fail "rogue: $(tail -4 "$TMP/rogue.out")"
 grep -q "rogue: refused: .*not a plain file name\|rogue: refused: .*in none of the launcher's" "$TMP/rogue.out" \
   && ok "the reason reached the requester on atc/launch_status" || fail "no reason on launch_status: $(grep 'rogue: refused' "$TMP/rogue.out" | head -3)"
-[ ! -e /tmp/atc-rogue.yaml ] && [ -z "$(find "$TMP/lan/hosts/h2" -mindepth 1 -maxdepth 1 ! -name 'run_[0-9]*')" ] \
+[ ! -e /tmp/atc-rogue.yaml ] && [ -z "$(find "$TMP/lan/hosts/h2" -mindepth 1 -maxdepth 1 ! -name 'run_[0-9]*' ! -name spawner.log)" ] \
   && ok "nothing written outside the launcher's run directories" || fail "files outside run_*: $(ls "$TMP/lan/hosts/h2")"
 [ "$(lan_namespaces_left "$tag")" -eq 0 ] && ok "LAN removed" || fail "namespaces left"
 [ -z "$(leftovers 93)" ] && ok "no process left" || fail "left: $(leftovers 93)"

@@ -24,6 +24,13 @@ lan_check_run() {
   grep -q "started airspace_sim" "$LAN_DIR/launcher_h2.log" && ok "$1: airspace_sim ran on h2" || fail "$1: no airspace_sim on h2"
   for k in 1 2 3; do counts+=" h$k:$(lan_keys_on $k | wc -l)"; done
   ! echo "$counts" | grep -q ':0' && ok "$1: agents on every host ($counts )" || fail "$1: agents per host$counts"
+  # Each launcher forks its agents from its spawner, and never gave it up for exec.
+  local forked=0
+  for k in 1 2 3; do
+    grep -q 'agent start: fork, from a spawner' "$LAN_DIR/launcher_h$k.log" 2>/dev/null \
+      && ! grep -q "agents are exec'd from now on" "$LAN_DIR/launcher_h$k.log" && forked=$((forked + 1))
+  done
+  [ "$forked" = 3 ] && ok "$1: every launcher forks its agents from a spawner" || fail "$1: $forked of 3 launchers fork"
   cmp -s <(body "$2/aircraft.csv") <(body "$3/aircraft.csv") && ok "$1: equals the in-process run" \
     || fail "$1: result differs from the in-process run"
 }

@@ -32,7 +32,7 @@ for id in $on_h3; do at_heal[$id]=$(lines "$id"); done
 bash "$LAN_SCRIPT" loss --tag "$LAN_TAG" --host 3 --percent 0 && ok "healed after 30 s (h3 runs aircraft $on_h3)"
 wait "$SUP"; code=$?
 [ "$code" -eq 0 ] && ok "supervisor finished" || { fail "supervisor exit $code"; tail -5 "$TMP/sup.out"; }
-SIMLOG=$TMP/lan/hosts/h2/$(ls "$TMP/lan/hosts/h2")/sim_0000.log
+SIMLOG=$(ls "$TMP"/lan/hosts/h2/run_*/sim_0000.log | head -1)  # beside run_R: the spawner's log
 grep -qE "no advisory from aircraft $victim before the deadline \(.*\); it holds speed" "$SIMLOG" \
   && ok "aircraft $victim's missed deadlines logged" || fail "no deadline line for aircraft $victim"
 holds=$(body "$TMP/run/aircraft.csv" | awk -F, -v id="$victim" '$2 == id { print $8 }')
