@@ -12,7 +12,13 @@ Printed per mode, medians over the rounds:
 PSS splits each shared page among the processes that map it: the fork row's
 PSS is what an agent really adds.
 
-  deploy/agent_start_compare.py [--policy da+do] [--rounds 3] [--domain 87] [--build build]
+--baseline BUILD adds a third row, interleaved with the others: BUILD's
+supervisor exec'ing its agents (a build of an earlier revision, e.g. the one
+an issue measured, made with deploy/setup.sh in a worktree of that revision;
+a supervisor older than --agent-start is run without it), and a column of
+ratios to it.
+
+  deploy/agent_start_compare.py [--policy da+do] [--rounds 3] [--domain 87] [--build build] [--baseline BUILD]
 """
 import argparse
 import json
@@ -56,10 +62,18 @@ def children_of(ppid):
     return out
 
 
+def knows_agent_start(build):
+    """Whether BUILD's supervisor has --agent-start (added with the spawner)."""
+    text = subprocess.run([f"{build}/supervisor/supervisor", "--help"], capture_output=True, text=True).stdout
+    return "--agent-start" in text
+
+
 def run(build, mode, policy, seed, domain, out):
     shutil.rmtree(out, ignore_errors=True)
     cmd = [f"{build}/supervisor/supervisor", "--case", "B", "--policy", policy, "--sims", "1", "--seed", str(seed),
-           "--domain", str(domain), "--sim-stats", "--quiet", "--agent-start", mode, "--out", out]
+           "--domain", str(domain), "--sim-stats", "--quiet", "--out", out]
+    if mode is not None:
+        cmd += ["--agent-start", mode]
     agents, spawner = {}, []
     with open(out + ".log", "w") as log:
         p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
@@ -100,24 +114,39 @@ def main():
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--domain", type=int, default=87)
     ap.add_argument("--build", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build"))
+    ap.add_argument("--baseline", help="build directory of an earlier revision, run with exec as a third row")
     a = ap.parse_args()
     build = os.path.abspath(a.build)
+    for b in [build] + ([os.path.abspath(a.baseline)] if a.baseline else []):
+        if not os.access(f"{b}/supervisor/supervisor", os.X_OK):
+            sys.exit(f"agent_start_compare: {b}/supervisor/supervisor is not an executable (build it first)")
+    if a.rounds < 1:
+        sys.exit("agent_start_compare: --rounds must be at least 1")
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
     tmp = tempfile.mkdtemp(prefix="atc_agent_start_")
-    rows = {"exec": [], "fork": []}
+    # row name -> (build, --agent-start value or None)
+    modes = {"exec": (build, "exec"), "fork": (build, "fork")}
+    if a.baseline:
+        base = os.path.abspath(a.baseline)
+        modes["baseline"] = (base, "exec" if knows_agent_start(base) else None)
+    rows = {name: [] for name in modes}
     try:
         for r in range(a.rounds):
-            for mode in rows:
-                rows[mode].append(run(build, mode, a.policy, 1000 + r, a.domain, f"{tmp}/{mode}_{r}"))
+            for name, (b, mode) in modes.items():
+                rows[name].append(run(b, mode, a.policy, 1000 + r, a.domain, f"{tmp}/{name}_{r}"))
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print(f"agent start, exec vs fork: case B, {a.policy}, 30 agents, lockstep, median of {a.rounds} interleaved rounds ({cpu})")
-    print(f"{'mode':<6} {'start CPU ms':>13} {'x exec':>7} {'peak RSS MB':>12} {'RSS MB':>8} {'PSS MB':>8} {'spawner PSS MB':>15}")
-    med = lambda mode, k: statistics.median(x[k] for x in rows[mode])
-    for mode in rows:
-        print(f"{mode:<6} {med(mode, 'start_ms'):13.1f} {med(mode, 'start_ms') / med('exec', 'start_ms'):7.2f} "
-              f"{med(mode, 'peak_rss_mb'):12.1f} {med(mode, 'rss_mb'):8.1f} {med(mode, 'pss_mb'):8.1f} "
-              f"{med(mode, 'spawner_pss_mb'):15.1f}")
+    if a.baseline:
+        print(f"baseline: {os.path.abspath(a.baseline)}, agents exec'd")
+    extra = f" {'x baseline':>10}" if a.baseline else ""
+    print(f"{'mode':<8} {'start CPU ms':>13} {'x exec':>7}{extra} {'peak RSS MB':>12} {'RSS MB':>8} {'PSS MB':>8} {'spawner PSS MB':>15}")
+    med = lambda name, k: statistics.median(x[k] for x in rows[name])
+    for name in rows:
+        ratio = f" {med(name, 'start_ms') / med('baseline', 'start_ms'):10.2f}" if a.baseline else ""
+        print(f"{name:<8} {med(name, 'start_ms'):13.1f} {med(name, 'start_ms') / med('exec', 'start_ms'):7.2f}{ratio} "
+              f"{med(name, 'peak_rss_mb'):12.1f} {med(name, 'rss_mb'):8.1f} {med(name, 'pss_mb'):8.1f} "
+              f"{med(name, 'spawner_pss_mb'):15.1f}")
     print("(start CPU = the agents' own CPU clock from exec or fork to their first decision, mean over the 30;\n"
           " RSS, PSS = /proc/PID/smaps_rollup of each agent while it flies, median; peak RSS = rusage)")
 

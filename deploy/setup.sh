@@ -16,7 +16,9 @@ JOBS=${JOBS:-2}
 # pgrep), python3 (QoS profile generator deploy/qos/make_profile.py, LAN tests).
 # Packaging: dpkg-dev and file (CPack's dpkg-shlibdeps, deploy/package.sh),
 # systemd (systemd-analyze verify of the launcher unit). Interop test: Cyclone
-# DDS (cyclonedds-dev: library, headers and idlc) as a non-Fast-DDS subscriber.
+# DDS (cyclonedds-dev: library and headers; cyclonedds-tools: idlc, only
+# recommended by -dev, so --no-install-recommends leaves it out) as a
+# non-Fast-DDS subscriber.
 # DDS-Security: libssl-dev (keystore checks, agent identities minted at start)
 # and openssl (deploy/security/make_keystore.sh).
 PACKAGES=(
@@ -25,7 +27,7 @@ PACKAGES=(
   libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev libgtest-dev zlib1g-dev
   libssl-dev openssl
   iproute2 nftables procps gnuplot-nox python3
-  dpkg-dev file systemd gcc cyclonedds-dev
+  dpkg-dev file systemd gcc cyclonedds-dev cyclonedds-tools
 )
 # Tests only (deploy/test.sh sets ATC_SETUP_TESTS=1, so the main job's set-up
 # stays lean): chromium, the headless browser of the viewer's tests (tests/view).

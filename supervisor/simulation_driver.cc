@@ -45,7 +45,6 @@ struct SimulationDriver::Simulation {
   std::unique_ptr<ManagedProcess> sim{};
   Clock::time_point start{};
   std::optional<Clock::time_point> sim_exit{};  // when the simulator was first seen gone
-  int lost_liveliness = 0;
   bool sweep_wait_logged = false;
   bool secure = false;  // DDS-Security on (--secure)
 
@@ -102,7 +101,6 @@ std::optional<SimulationResult> SimulationDriver::run(int index, ProgressBar& ba
       }
     }
     if (!launch_due_agents(s) || !replace_dead_agents(s)) break;
-    watch_liveliness(s);
     report(s, bar);
     if (s.collector.finished() || s.collector.aborted()) break;
     if (s.sim->poll()) {
@@ -324,15 +322,6 @@ bool SimulationDriver::replace_dead_agents(Simulation& s) {
     ++s.counts.replacements;
   }
   return true;
-}
-
-void SimulationDriver::watch_liveliness(Simulation& s) {
-  eprosima::fastdds::dds::LivelinessChangedStatus live;
-  dds_.advisories.raw()->get_liveliness_changed_status(live);
-  if (static_cast<int>(live.not_alive_count) > s.lost_liveliness) {
-    s.lost_liveliness = live.not_alive_count;
-    log(fmt("simulation %d: an agent's advisory writer lost DDS liveliness (%d not alive)", s.index, s.lost_liveliness));
-  }
 }
 
 void SimulationDriver::report(Simulation& s, ProgressBar& bar) {

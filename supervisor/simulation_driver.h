@@ -42,7 +42,6 @@ struct SupervisorEndpoints {
   wire::Reader<msg::AircraftLifecycle> lifecycle;
   wire::Reader<msg::SeparationEvent> separation;
   wire::Reader<msg::SimClock> clock;
-  wire::Reader<msg::SpeedAdvisory> advisories;  // watched for liveliness only
   wire::Reader<msg::RadarSweep> sweeps;         // with --record-tracks only
   wire::Writer<msg::AgentRoster> roster;
   EventLoop* loop = nullptr;                    // the readers above wake it
@@ -100,7 +99,6 @@ class SimulationDriver final {
   bool holding_agents_for_sweeps(Simulation& s);
   bool launch_due_agents(Simulation& s);
   bool replace_dead_agents(Simulation& s);
-  void watch_liveliness(Simulation& s);
   void report(Simulation& s, ProgressBar& bar);
   /// The next time the loop must turn without an event: the simulator's
   /// exit grace, the hold for sweeps, a host's expiry, the hooks' tick,

@@ -104,14 +104,12 @@ class Supervisor {
     dds.lifecycle = node.reader<msg::AircraftLifecycle>();
     dds.separation = node.reader<msg::SeparationEvent>();
     dds.clock = node.reader<msg::SimClock>();
-    // Watched for liveliness only, never read: keep one sample per aircraft,
-    // not the profile's keep-all (which grew the supervisor by every advisory
-    // of every run, ~0.7 MB a simulation, seen in a soak).
-    dds.advisories = node.reader<msg::SpeedAdvisory>([](wire::dds::DataReaderQos& q) {
-      q.history().kind = wire::dds::KEEP_LAST_HISTORY_QOS;
-      q.history().depth = 1;
-      q.resource_limits().max_samples_per_instance = 1;
-    }, {wire::kAllAdvisoryPartitions});
+    // No reader of the agents' advisories: Fast DDS 2.9 keeps, in every
+    // reader, a record of each matched writer that leaves with its
+    // participant's lease (agents end without a goodbye, node.h), never
+    // freed: 0.3-0.4 KB per agent, most of the hour-long soak's growth
+    // (heaptrack). A frozen agent is told by the simulator's advisory
+    // timeout, a dead one by its exit.
     dds.roster = node.writer<msg::AgentRoster>();
     // --record-tracks: the radar sweeps, which carry every aircraft's true
     // state each step (the profile's reader: reliable, keep-all, and
@@ -142,7 +140,6 @@ class Supervisor {
     events.watch_data(dds.separation.raw());
     events.watch_data(dds.clock.raw());
     if (o_.record_tracks) events.watch_data(dds.sweeps.raw());
-    events.watch_liveliness(dds.advisories.raw());
     dds.loop = &loop;
     SimulationDriver driver(o_, sector_, exe, dds, launchers.get(), stop_, hooks_);
 

@@ -44,6 +44,7 @@ add_executable(atc_runtime_unit_tests
   runtime/event_loop_test.cc
   runtime/inbox_test.cc
   runtime/node_ids_test.cc
+  runtime/peer_log_test.cc
   runtime/port_mapping_test.cc
   runtime/launch_args_test.cc
   runtime/security_test.cc
@@ -135,7 +136,10 @@ set_tests_properties(install.deb_on_fresh_root PROPERTIES TIMEOUT 300 LABELS run
 # A non-Fast-DDS subscriber: Cyclone DDS, its type made by its own idlc from
 # the project's IDL, reads atc/aircraft_state of a real run.
 find_package(CycloneDDS QUIET)
-if(CycloneDDS_FOUND)
+# idlc is in cyclonedds-tools, which cyclonedds-dev only recommends: without
+# it the test is skipped, not the whole configure failed.
+find_program(ATC_CYCLONE_IDLC idlc)
+if(CycloneDDS_FOUND AND ATC_CYCLONE_IDLC)
   enable_language(C)
   idlc_generate(TARGET atc_cyclone_types FILES ${PROJECT_SOURCE_DIR}/idl/aircraft_state.idl)
   add_executable(atc_cyclone_subscriber interop/cyclone_state_subscriber.c)
@@ -143,7 +147,7 @@ if(CycloneDDS_FOUND)
   add_test(NAME interop.cyclone_subscriber COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_interop_test.sh
            ${PROJECT_BINARY_DIR} $<TARGET_FILE:atc_cyclone_subscriber> ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone.xml)
 else()
-  add_test(NAME interop.cyclone_subscriber COMMAND sh -c "echo 'skipped: cyclonedds-dev not installed (deploy/setup.sh installs it)'; exit 77")
+  add_test(NAME interop.cyclone_subscriber COMMAND sh -c "echo 'skipped: cyclonedds-dev or cyclonedds-tools (idlc) not installed (deploy/setup.sh installs both)'; exit 77")
 endif()
 set_tests_properties(interop.cyclone_subscriber PROPERTIES TIMEOUT 120 LABELS runtime SKIP_RETURN_CODE 77)
 # Committed files name no path of the machine that made them.

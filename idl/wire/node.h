@@ -256,9 +256,16 @@ class Waiter final {
 /// Fast DDS 2.9 races with their lease-check timer and can fail the
 /// assertion `GUID_t::unknown() != remote_participant->m_guid` in
 /// PDP::check_remote_participant_liveliness (seen in about 1 run in 5 with
-/// 30 agents). Without the goodbye, peers drop it when its lease (10 s)
-/// expires, on the timer thread alone. stdio is flushed; the kernel closes
-/// the sockets.
+/// 30 agents). Deleting only the writers is no better: a peer's receive
+/// thread then unmatches each one holding the PDP lock while it waits for
+/// the timer thread, which waits for that lock in a lease check (a deadlock
+/// seen in the supervisor within 20 s of a soak, gdb). Without the goodbye,
+/// peers drop it when its lease (10 s) expires, on the timer thread alone.
+/// The cost: each reader that had matched one of its writers keeps a record
+/// of that writer for ever (Fast DDS 2.9 frees it only when a writer leaves
+/// without a lease drop), so a long-lived process should not read topics
+/// that short-lived ones write. stdio is flushed; the kernel closes the
+/// sockets.
 [[noreturn]] void exit_without_goodbye(int code);
 
 /// The low 16 bits of the process id that Fast DDS 2.9 writes into bytes 4-5

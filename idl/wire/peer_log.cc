@@ -26,7 +26,14 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
     ++dropped_;
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      dropped_peers_.insert(peer);
+      dropped_peers_[peer] = ++drops_seen_;
+      drop_order_.emplace_back(peer, drops_seen_);
+      while (drop_order_.size() > kRememberedDrops) {
+        // Forget the oldest drop unless the peer dropped again since.
+        const auto& [old_peer, number] = drop_order_.front();
+        if (auto it = dropped_peers_.find(old_peer); it != dropped_peers_.end() && it->second == number) dropped_peers_.erase(it);
+        drop_order_.pop_front();
+      }
     }
     if (sink_) sink_(PeerEvent::kDropped, peer);
   } else if (info.status == Info::DISCOVERED_PARTICIPANT) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <atomic>
+#include <deque>
 #include <functional>
 #include <mutex>
 #include <set>
@@ -63,7 +64,14 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   std::atomic<long> found_again_{0};
   std::atomic<long> unauthenticated_{0};
   mutable std::mutex mutex_;
-  std::set<std::string> dropped_peers_;  // guarded by mutex_
+  /// The peers dropped most recently, to tell one found again: at most
+  /// kRememberedDrops, oldest forgotten first (a supervisor sees a new
+  /// agent participant drop every few hundred milliseconds for hours; a
+  /// peer comes back after a partition of seconds).
+  static constexpr std::size_t kRememberedDrops = 1024;
+  std::map<std::string, std::uint64_t> dropped_peers_;         // peer -> drop number; guarded by mutex_
+  std::deque<std::pair<std::string, std::uint64_t>> drop_order_;  // oldest first; guarded by mutex_
+  std::uint64_t drops_seen_ = 0;                               // guarded by mutex_
   std::map<eprosima::fastrtps::rtps::GUID_t, std::vector<std::string>> writer_partitions_;  // guarded by mutex_
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> subjects_;                   // guarded by mutex_
   std::set<eprosima::fastrtps::rtps::GuidPrefix_t> unauthenticated_peers_;                   // guarded by mutex_

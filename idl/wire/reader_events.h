@@ -22,12 +22,6 @@ class ReaderEvents final : public eprosima::fastdds::dds::DataReaderListener {
   void watch_data(eprosima::fastdds::dds::DataReader* reader) {
     reader->set_listener(this, eprosima::fastdds::dds::StatusMask::data_available());
   }
-  /// Changes of the liveliness of `reader`'s writers call it (a reader
-  /// kept for liveliness alone: waking at every sample would be waste).
-  void watch_liveliness(eprosima::fastdds::dds::DataReader* reader) {
-    reader->set_listener(this, eprosima::fastdds::dds::StatusMask::liveliness_changed());
-  }
-
   /// Both: a reader of requests whose writer's liveliness says whether
   /// anyone is still there to send them.
   void watch_data_and_liveliness(eprosima::fastdds::dds::DataReader* reader) {

@@ -1,0 +1,80 @@
+// What a long-lived participant keeps of the short-lived ones it has seen
+// (the hour-long soak's growth): PeerLog remembers a bounded number of
+// dropped peers.
+#include <gtest/gtest.h>
+
+#include <fastdds/rtps/builtin/data/ParticipantProxyData.h>
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+
+#include <string>
+#include <vector>
+
+#include "idl/wire/peer_log.h"
+
+namespace atc::wire {
+namespace {
+
+using eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+
+/// Tells `log` of a discovery event of participant `name` whose GUID carries
+/// pid `pid` (the event holds a reference to the proxy data, so both live here).
+void tell(PeerLog& log, const std::string& name, std::uint16_t pid, ParticipantDiscoveryInfo::DISCOVERY_STATUS status) {
+  eprosima::fastrtps::rtps::ParticipantProxyData data{eprosima::fastrtps::rtps::RTPSParticipantAllocationAttributes{}};
+  data.m_participantName = name;
+  data.m_guid.guidPrefix.value[4] = static_cast<eprosima::fastrtps::rtps::octet>(pid & 0xff);
+  data.m_guid.guidPrefix.value[5] = static_cast<eprosima::fastrtps::rtps::octet>(pid >> 8);
+  ParticipantDiscoveryInfo info(data);
+  info.status = status;
+  log.on_participant_discovery(nullptr, std::move(info));
+}
+
+TEST(PeerLog, APeerDroppedAndDiscoveredAgainIsFoundAgain) {
+  std::vector<std::string> again;
+  PeerLog log([&](PeerEvent e, const std::string& peer) {
+    if (e == PeerEvent::kFoundAgain) again.push_back(peer);
+  });
+  tell(log, "aircraft_agent_3", 77, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  tell(log, "aircraft_agent_3", 77, ParticipantDiscoveryInfo::DROPPED_PARTICIPANT);
+  tell(log, "aircraft_agent_3", 77, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  tell(log, "aircraft_agent_4", 78, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  EXPECT_EQ(log.dropped(), 1);
+  EXPECT_EQ(log.found_again(), 1);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0], "aircraft_agent_3 (pid 77)");
+}
+
+TEST(PeerLog, OnlyTheLastThousandDropsAreRemembered) {
+  PeerLog log({});
+  // 1500 agents come and go, as in a few minutes of a soak.
+  for (int i = 0; i < 1500; ++i) {
+    tell(log, "aircraft_agent_" + std::to_string(i), static_cast<std::uint16_t>(i),
+         ParticipantDiscoveryInfo::DROPPED_PARTICIPANT);
+  }
+  EXPECT_EQ(log.dropped(), 1500);
+  // The first ones are forgotten: coming back is not "found again".
+  tell(log, "aircraft_agent_0", 0, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  EXPECT_EQ(log.found_again(), 0);
+  // The last 1024 are still known.
+  tell(log, "aircraft_agent_1499", 1499, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  tell(log, "aircraft_agent_476", 476, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  EXPECT_EQ(log.found_again(), 2);
+  tell(log, "aircraft_agent_475", 475, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  EXPECT_EQ(log.found_again(), 2);
+}
+
+TEST(PeerLog, APeerThatDropsAgainIsRememberedFromItsLastDrop) {
+  PeerLog log({});
+  tell(log, "supervisor", 5, ParticipantDiscoveryInfo::DROPPED_PARTICIPANT);
+  tell(log, "supervisor", 5, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  tell(log, "supervisor", 5, ParticipantDiscoveryInfo::DROPPED_PARTICIPANT);
+  // Its first drop leaves the window; its second does not.
+  for (int i = 0; i < 1023; ++i) {
+    tell(log, "agent_" + std::to_string(i), static_cast<std::uint16_t>(i),
+         ParticipantDiscoveryInfo::DROPPED_PARTICIPANT);
+  }
+  tell(log, "supervisor", 5, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  EXPECT_EQ(log.found_again(), 2);
+}
+
+}  // namespace
+}  // namespace atc::wire
