@@ -152,6 +152,16 @@ class Spawner final {
       return fmt("request %llu: cannot load the agent's scenario or policy: %s", static_cast<unsigned long long>(r.id),
                  e.what());
     }
+    // The QoS file parsed once, here, into Fast DDS's profile registry,
+    // which every forked agent inherits: its participant then skips the
+    // parse, the larger part of a forked agent's start (5 of 11 ms). The
+    // parse starts no thread (checked next), and no participant, transport
+    // or DDS thread exists before the fork.
+    try {
+      wire::load_qos_profile(o.qos);
+    } catch (const std::exception& e) {
+      return fmt("request %llu: %s", static_cast<unsigned long long>(r.id), e.what());
+    }
     // Fast DDS's threads (or any) must not exist at a fork: a lock one of
     // them held would stay locked in the child for ever.
     if (const int threads = thread_count(); threads != 1) {

@@ -18,8 +18,9 @@ namespace atc {
 /// std::invalid_argument if a name does not fit the wire's bounds.
 RemoteParameters remote_simulator_parameters(const SupervisorOptions& o, int index, std::uint64_t seed);
 /// The agent of that simulation; `sim_pid` its simulator, `deadline_s` its
-/// real-time deadline (0: lockstep).
+/// real-time deadline (0: lockstep), `first_sweep_timeout_s` how long it
+/// waits for its first sweep (as a local agent's --first-sweep-timeout).
 RemoteParameters remote_agent_parameters(const SupervisorOptions& o, int index, std::uint64_t seed, std::uint32_t sim_pid,
-                                         double deadline_s);
+                                         double deadline_s, double first_sweep_timeout_s);
 
 }  // namespace atc

@@ -215,7 +215,8 @@ void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t 
   slot.process = start_process(msg::AIRCRAFT_AGENT, id, incarnation, s.run_id, args, s.agents_log(),
                                o_.hosts > 0 ? "" : "local", [&] {
                                  return remote_agent_parameters(o_, s.index, s.seed,
-                                                                static_cast<std::uint32_t>(s.sim->pid()), deadline_s);
+                                                                static_cast<std::uint32_t>(s.sim->pid()), deadline_s,
+                                                                first_sweep_timeout_s);
                                });
   slot.incarnation = incarnation;
   slot.listed = false;

@@ -193,6 +193,13 @@ Verdict agent_args(const msg::LaunchRequest& r, const LauncherConfig& c, std::ve
     }
     a.insert(a.end(), {"--deadline", text(g.deadline_s())});
   }
+  if (g.first_sweep_timeout_s() != 0.0) {
+    if (!in_range(g.first_sweep_timeout_s(), 0.0, 3600.0, true)) {
+      return refuse(Refusal::kBadField, "first-sweep timeout " + text(g.first_sweep_timeout_s()) +
+                                            " s is not 0 (the agent's default) or in (0, 3600]");
+    }
+    a.insert(a.end(), {"--first-sweep-timeout", text(g.first_sweep_timeout_s())});
+  }
   if (g.write_trace()) {
     char name[96];
     std::snprintf(name, sizeof name, "_aircraft_%03u.%u.trace.csv", r.process_key(), r.incarnation());

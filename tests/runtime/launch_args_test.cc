@@ -92,9 +92,11 @@ TEST_F(LaunchArgs, AnAgentRunsWithTheLaunchersOwnBinaryProfileDomainKeystoreAndF
   r.incarnation(1);
   r.agent().model("case_a_seed2.model");
   r.agent().write_trace(true);
+  r.agent().first_sweep_timeout_s(75);  // a 500-aircraft run's (simulation_driver.cc)
   LaunchCommand c;
   ASSERT_TRUE(build(r, &c).accepted()) << build(r).reason;
   EXPECT_EQ(c.argv.front(), "/usr/bin/aircraft_agent");
+  EXPECT_TRUE(has(c.argv, "--first-sweep-timeout", "75"));
   EXPECT_TRUE(has(c.argv, "--aircraft-id", "3"));
   EXPECT_TRUE(has(c.argv, "--incarnation", "1"));
   EXPECT_TRUE(has(c.argv, "--sim-pid", "1234"));
@@ -196,6 +198,9 @@ TEST_F(LaunchArgs, AbsurdNumbersAndOutOfRangeEnumsAreRefused) {
   refused([](auto& r) { r.agent().doda_a(std::numeric_limits<double>::infinity()); }, "DODA p");
   refused([](auto& r) { r.agent().doda_vote(static_cast<msg::LaunchDodaVote>(4)); }, "out of its enum");
   refused([](auto& r) { r.agent().deadline_s(-1); }, "deadline");
+  refused([](auto& r) { r.agent().first_sweep_timeout_s(-1); }, "first-sweep timeout");
+  refused([](auto& r) { r.agent().first_sweep_timeout_s(std::nan("")); }, "first-sweep timeout");
+  refused([](auto& r) { r.agent().first_sweep_timeout_s(1e9); }, "first-sweep timeout");
   refused([](auto& r) { r.agent().sim_pid(4294967295u); }, "no process id");
   refused([](auto& r) { r.process_key(kSimProcessKey); }, "aircraft id");
   refused([](auto& r) { r.incarnation(4000000); }, "incarnation");

@@ -148,6 +148,9 @@ TEST_F(RealSpawner, RefusesMalformedRequestsAndStaysUp) {
       {"spawn 12\n" + agent.substr(0, agent.size() - 1), {log}, "not ended by a NUL"},
       {"spawn 13\naircraft_agent\0--aircraft-id\0003\0--run-id\0001\0--case\0nowhere.scn\0--policy\0hold\0"s, {log},
        "cannot load the agent's scenario"},
+      // The spawner parses the QoS file before the fork (once a file): a
+      // missing one is refused there, not left to fail in the agent.
+      {"spawn 14\n" + agent + "--qos\0/nonexistent/atc_qos.xml\0"s, {log}, "QoS profile /nonexistent/atc_qos.xml: no such file"},
   };
   for (const Case& c : cases) {
     const Reply r = ask(c.bytes, c.fds);
