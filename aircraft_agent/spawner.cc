@@ -154,7 +154,7 @@ class Spawner final {
     }
     // The QoS file parsed once, here, into Fast DDS's profile registry,
     // which every forked agent inherits: its participant then skips the
-    // parse, the larger part of a forked agent's start (5 of 11 ms). The
+    // parse (start CPU 0.54-0.60x exec before, 0.49x after, README). The
     // parse starts no thread (checked next), and no participant, transport
     // or DDS thread exists before the fork.
     try {
