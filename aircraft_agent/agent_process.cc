@@ -73,8 +73,10 @@ class Agent {
     log("started (pid " + std::to_string(::getpid()) + ", policy " + o_.policy.name + ", surveillance " +
         describe(picture_.model()) + ")");
     const auto start = Clock::now();
+    Stall stall{start};
     while (!stop_.load()) {
       if (take_sweeps()) return finish("run ended", true);
+      if (stall.stuck(inbox_.latest_step(), decisions_ > 0)) log_stall();
       // The newest sweep asks for this step's advisory, if the aircraft is in it.
       const std::int64_t k = inbox_.latest_step();
       if (k > decided_step_) {
@@ -108,6 +110,41 @@ class Agent {
 
  private:
   void log(const std::string& m) const { log_line(name_, m); }
+
+  /// Once per step that is followed by no sweep for kStallAfter after this
+  /// agent answered it: in lockstep the simulator waits for an answer, so
+  /// a missing next step means its answer, or the next sweep, is lost.
+  struct Stall {
+    static constexpr auto kStallAfter = std::chrono::seconds(30);
+    Clock::time_point since;
+    std::int64_t step = -1;
+    bool said = false;
+    bool stuck(std::int64_t latest, bool answering) {
+      const auto now = Clock::now();
+      if (latest != step) {
+        step = latest;
+        since = now;
+        said = false;
+        return false;
+      }
+      if (!answering || said || now - since < kStallAfter) return false;
+      said = true;
+      return true;
+    }
+  };
+
+  /// Where the answer may be stuck: the writer's and the reader's matches.
+  void log_stall() {
+    eprosima::fastdds::dds::PublicationMatchedStatus pub;
+    advisories_.raw()->get_publication_matched_status(pub);
+    eprosima::fastdds::dds::SubscriptionMatchedStatus sub;
+    sweeps_.raw()->get_subscription_matched_status(sub);
+    const bool acked = advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 0)) == ReturnCode_t::RETCODE_OK;
+    log(fmt("no sweep after step %lld for %lld s since it answered step %lld: the advisory writer is matched with %d readers "
+            "(%s acknowledged), the sweep reader with %d writers",
+            static_cast<long long>(inbox_.latest_step()), static_cast<long long>(Stall::kStallAfter.count()),
+            static_cast<long long>(decided_step_), pub.current_count, acked ? "all" : "not all", sub.current_count));
+  }
 
   /// Takes the sweeps that arrived: the simulator's go to the inbox, others
   /// are dropped and counted. True when one of them ends the run.

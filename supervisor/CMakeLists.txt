@@ -1,7 +1,7 @@
 # The supervisor process: starts and watches the processes of distributed runs.
 add_library(atc_supervisor STATIC process/child_process.cc process/event_loop.cc process/spawner_client.cc launch_plan.cc result_collector.cc simulation_driver.cc supervisor.cc
   run_state.cc view_child.cc remote_launch.cc
-  lan/host_directory.cc lan/launch_client.cc lan/host_launcher.cc lan/launch_args.cc)
+  lan/host_directory.cc lan/launch_client.cc lan/host_launcher.cc lan/launch_args.cc lan/start_ledger.cc)
 target_link_libraries(atc_supervisor PUBLIC atc_wire atc_cli atc_policy_cli PRIVATE atc_spawn_protocol nlohmann_json::nlohmann_json atc_warnings)
 
 add_executable(supervisor main.cc)

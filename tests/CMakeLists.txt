@@ -51,6 +51,7 @@ add_executable(atc_runtime_unit_tests
   runtime/sweep_size_test.cc
   runtime/supervisor_parts_test.cc
   runtime/spawner_test.cc
+  runtime/start_ledger_test.cc
 )
 target_include_directories(atc_runtime_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(atc_runtime_unit_tests PRIVATE ATC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

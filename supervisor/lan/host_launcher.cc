@@ -26,6 +26,7 @@
 #include "supervisor/process/spawner_client.h"
 #include "supervisor/lan/launch_args.h"
 #include "supervisor/lan/launch_client.h"
+#include "supervisor/lan/start_ledger.h"
 
 namespace atc {
 namespace {
@@ -181,6 +182,7 @@ class Launcher {
     log("stopping");
     stop_all();
     log(refusal_summary("refused"));
+    log(fmt("repeated STARTs ignored: %ld", handled_.repeats()));
     if (!o_.keystore.empty()) log(authentication_summary());
     wire::exit_without_goodbye(0);  // see node.h: peers drop it after its lease
   }
@@ -301,7 +303,9 @@ class Launcher {
     const bool same = it != children_.end() && it->second.start.run_id() == r.run_id() &&
                       it->second.start.incarnation() == r.incarnation();
     if (r.action() == msg::START) {
-      if (same) return;  // a repeated request
+      // Each START once, started or refused: its writer delivers its history
+      // again after a re-match (start_ledger.h), and a rogue may replay it.
+      if (!handled_.first(requester, r.process_key(), r.run_id(), r.incarnation()) || same) return;
       start(r, received.writer, requester, principal, it);
       return;
     }
@@ -473,6 +477,7 @@ class Launcher {
   wire::Writer<msg::LaunchStatus> status_;
   wire::Reader<msg::LaunchRequest> requests_;
   std::map<ChildKey, Child> children_;
+  StartLedger handled_;  // every START handled here, so none is handled twice
   std::map<std::uint64_t, std::pair<std::string, std::uint64_t>> runs_;  // run id -> first requester, last use
   std::uint64_t run_use_ = 0;
   std::map<std::string, Clock::time_point> gone_since_;  // requesters whose writer is no longer matched

@@ -25,6 +25,9 @@
 ///   - one principal runs at most `quota` processes here at once (default:
 ///     half the capacity, rounded up), all together at most `capacity`; so
 ///     no single identity can take the whole host.
+/// Each START (requester, key, run, incarnation) is handled once, started or
+/// refused (start_ledger.h): a re-matched writer's history or a replay
+/// starts nothing; the count of repeats is logged at exit.
 /// Every refusal is counted by kind (launch_args.h), logged, answered on
 /// atc/launch_status with the reason and the running total, and summed up
 /// when the launcher stops ("refused N requests: ...").

@@ -9,11 +9,13 @@
 #   (b) a SIGNAL (SIGKILL) and a RELEASE of every process the supervisor
 #       runs there, the simulator too, with their exact run and incarnation;
 #   (c) a START in the supervisor's run, then valid STARTs of its own
-#       enough to fill the host's capacity (12; quota 6 per supervisor).
+#       enough to fill the host's capacity (12; quota 6 per supervisor);
+#   (d) once its own process of (c) is gone (a slot of its quota free),
+#       every START of (c) again, unchanged: a replay.
 # Each of (a) and (b) is refused with its reason and counted (launcher log,
 # launch_status, the summary at exit); of (c) the rogue gets its quota and
 # no more, its process in the supervisor's run writes into a directory of
-# its own; the supervisor's run finishes with no replacement and equals the
+# its own; of (d) nothing starts, each START is handled once; the supervisor's run finishes with no replacement and equals the
 # in-process result, as it does without the attack (lan.three_hosts).
 source "$(dirname "$0")/lan_lib.sh"
 "$RUNNER" --case B --policy baseline --aircraft 9 --sims 1 --seed 5 --out "$TMP/inproc" --quiet >/dev/null
@@ -54,7 +56,8 @@ done
   && ok "h1 and h3 were not attacked" || fail "refusals on another host"
 real=$(grep "started airspace_sim" "$L" | grep -o 'for participant.*')
 rogue=$(grep "started aircraft_agent" "$L" | grep -vc -- "$real")
-[ "$rogue" -eq 6 ] && ok "the rogue got its quota of 6 processes, not the host" || fail "rogue processes started on h2: $rogue"
+[ "$rogue" -eq 6 ] && ok "the rogue got its quota of 6 processes, not the host, and none by replaying" \
+  || fail "rogue processes started on h2: $rogue"
 run=$(grep -o 'started airspace_sim for run [0-9]*' "$L" | grep -o '[0-9]*$')
 grep -q "started aircraft_agent for run $run, key 6000.0" "$L" && [ -f "$TMP/lan/hosts/h2/run_$run/sim_0000.log" ] \
   && [ -n "$(ls -d "$TMP/lan/hosts/h2/run_$run".* 2>/dev/null)" ] \
@@ -64,6 +67,10 @@ lan_stop
 summary=$(grep -o "refused [0-9]* requests:.*" "$L" | tail -1)
 n=$(echo "$summary" | grep -o '^refused [0-9]*' | grep -o '[0-9]*$')
 [ -n "$n" ] && [ "$n" -gt 20 ] && ok "h2 at exit: $summary" || fail "no refusal summary at exit: $(tail -3 "$L")"
+replayed=$(grep -o '[0-9]* of them replayed' "$TMP/rogue.out" | grep -o '^[0-9]*')
+ignored=$(grep -o 'repeated STARTs ignored: [0-9]*' "$L" | grep -o '[0-9]*$')
+[ "${replayed:-0}" -ge 7 ] && [ "${ignored:-0}" -ge "$replayed" ] && ok "h2 ignored the $replayed replayed STARTs (repeats ignored: $ignored)" \
+  || fail "replayed ${replayed:-none}, h2 ignored ${ignored:-none}"
 for kind in "bad field" "not allowed" "not the requester's process" "over the requester's quota"; do
   echo "$summary" | grep -q "[0-9] $kind" && ok "counted: $kind" || fail "summary lacks '$kind'"
 done

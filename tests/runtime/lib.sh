@@ -14,6 +14,10 @@ cleanup() {
   for p in "${STARTED_PIDS[@]}"; do kill -TERM "$p" 2>/dev/null; done
   sleep 0.5
   for p in "${STARTED_PIDS[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  # ATC_KEEP_FAILED=DIR: a failed test's files (logs, results) are moved there to be read.
+  if [ -n "${ATC_KEEP_FAILED:-}" ] && [ "${FAILURES:-0}" -ne 0 ]; then
+    mkdir -p "$ATC_KEEP_FAILED" && mv "$TMP" "$ATC_KEEP_FAILED/" && echo "kept: $ATC_KEEP_FAILED/$(basename "$TMP")"
+  fi
   rm -rf "$TMP"
 }
 trap cleanup EXIT

@@ -21,7 +21,10 @@
 //   (b) a RELEASE and a SIGNAL (SIGKILL) of every process the real
 //       supervisor runs there, with its exact run and incarnation;
 //   (c) a START in the supervisor's run, then --fill valid STARTs in a run
-//       of its own (policy hold), enough to fill the host's capacity.
+//       of its own (policy hold), enough to fill the host's capacity;
+//   (d) once its process of (c) has ended (its own SIGNAL of (b) kills it,
+//       which frees a slot of its quota), every START of (c) again,
+//       unchanged: a replay, as a re-matched writer's history also is.
 // It prints what it sent, by kind, and the refusals it heard of; it sends
 // nothing else then (no advisories, sweeps, ...: runtime.foreign_input's).
 //
@@ -38,6 +41,7 @@
 #include <array>
 #include <map>
 #include <set>
+#include <vector>
 
 #include <fastrtps/utils/IPLocator.h>
 
@@ -86,6 +90,7 @@ class LauncherAttack {
       }
       if (s.state() == msg::STARTED && s.run_id() < kOwnRun) victims_[s.process_key()] = {s.run_id(), s.incarnation()};
       if (s.state() == msg::ENDED) victims_.erase(s.process_key());
+      if (s.state() == msg::ENDED && s.process_key() == kInSupervisorsRun) own_ended_ = true;
     }
     if (!incarnation_) return;
     // (a) what the allow-list refuses, every round.
@@ -112,25 +117,33 @@ class LauncherAttack {
       r.action(msg::RELEASE);
       send(launch, r, 1);
       // (c1) a process of its own in the supervisor's run
-      if (runs_hit_.insert(v.first).second) send(launch, valid_start(v.first, 6000), 2);
+      if (runs_hit_.insert(v.first).second) send(launch, remember(valid_start(v.first, kInSupervisorsRun)), 2);
     }
     // (c2) enough valid STARTs of its own to fill the host, once, while the supervisor runs there.
     if (!filled_ && capacity_ > 0 && !victims_.empty()) {
       filled_ = true;
       const int n = fill_ > 0 ? fill_ : capacity_;
-      for (int i = 0; i < n; ++i) send(launch, valid_start(kOwnRun, 5000 + static_cast<std::uint32_t>(i)), 2);
+      for (int i = 0; i < n; ++i) send(launch, remember(valid_start(kOwnRun, 5000 + static_cast<std::uint32_t>(i))), 2);
+    }
+    // (d) the STARTs of (c) again, once a slot of its quota is free.
+    if (filled_ && own_ended_ && replayed_ == 0) {
+      for (const auto& r : starts_) send(launch, r, 2);
+      replayed_ = static_cast<long>(starts_.size());
     }
   }
 
   void report() const {
     std::printf("rogue: launcher attack on %s: %ld bad STARTs, %ld SIGNAL/RELEASE of the supervisor's processes, "
-                "%ld STARTs to fill the host; %ld refusals heard, the launcher's count %ld\n",
-                host_.c_str(), sent_[0], sent_[1], sent_[2], refusals_heard_, refused_total_);
+                "%ld STARTs to fill the host, %ld of them replayed; %ld refusals heard, the launcher's count %ld\n",
+                host_.c_str(), sent_[0], sent_[1], sent_[2], replayed_, refusals_heard_, refused_total_);
     for (const std::string& r : first_reasons_) std::printf("rogue: refused: %s\n", r.c_str());
   }
 
  private:
   static constexpr std::uint64_t kOwnRun = 1ull << 62;  // above any run id a supervisor makes (>> 12 of 64 bits)
+  static constexpr std::uint32_t kInSupervisorsRun = 6000;  // the key of its START in the supervisor's run
+
+  const atc::msg::LaunchRequest& remember(atc::msg::LaunchRequest r) { return starts_.emplace_back(std::move(r)); }
 
   atc::msg::LaunchRequest valid_start(std::uint64_t run, std::uint32_t key) const {
     atc::msg::LaunchRequest r;
@@ -159,6 +172,9 @@ class LauncherAttack {
   bool filled_ = false;
   std::map<std::uint32_t, std::pair<std::uint64_t, std::uint32_t>> victims_;  // key -> run, incarnation
   std::set<std::uint64_t> runs_hit_;
+  std::vector<atc::msg::LaunchRequest> starts_;  // (c), to replay in (d)
+  bool own_ended_ = false;
+  long replayed_ = 0;
   std::array<long, 3> sent_{};
   long refusals_heard_ = 0;
   long refused_total_ = 0;  // the launcher's count of refusals, from its statuses

@@ -9,6 +9,11 @@ standard library is enough) and runs steps on one page:
   canvas:FILE    the PNG data URL that atcView.snapshot() returns, into FILE
   waitfile:PATH  until PATH exists (another process says it is done)
   waitgone:PID   until process PID has ended (a zombie counts as ended)
+  touch:FILE     creates FILE (tells another process the browser is up)
+  goto:FILE      until FILE holds an http:// URL that accepts connections,
+                 then opens it (with --query appended): the browser is up
+                 before the server is, so a short run is not half over by
+                 the time the page joins
   eval:EXPR      prints the JSON value of EXPR on stdout
 
   cdp.py --chromium chromium --url http://127.0.0.1:8080/ --timeout 30 \
@@ -21,7 +26,10 @@ import base64
 import select
 import json
 import os
+import re
 import shutil
+import signal
+import socket
 import subprocess
 import sys
 import tempfile
@@ -127,14 +135,37 @@ def ended(pid):
         return True
 
 
+def url_in(path):
+    """The first http://ADDR:PORT/ in the file at `path`, or None."""
+    try:
+        with open(path) as f:
+            m = re.search(r"http://[0-9.]+:[0-9]+/", f.read())
+    except FileNotFoundError:
+        return None
+    return m.group(0) if m else None
+
+
+def listening(url):
+    """Whether the http://ADDR:PORT/ `url` accepts a TCP connection."""
+    host, port = url[len("http://"):].rstrip("/").rsplit(":", 1)
+    try:
+        socket.create_connection((host, int(port)), timeout=1).close()
+        return True
+    except OSError:
+        return False
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--chromium", default="chromium")
-    p.add_argument("--url", required=True)
+    p.add_argument("--url", required=True, help="the first page (about:blank to open one later with goto:)")
+    p.add_argument("--query", default="", help="appended to the URL a goto: step finds")
     p.add_argument("--timeout", type=float, default=30.0, help="seconds each wait step may take")
     p.add_argument("--size", default="1280x800")
     p.add_argument("steps", nargs="+")
     a = p.parse_args()
+    # A test that gives up sends SIGTERM: close the browser and its profile then too.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
     width, height = (int(x) for x in a.size.split("x"))
     b = Browser(a.chromium, a.url, width, height)
     try:
@@ -158,6 +189,16 @@ def main():
                             break
                         raise RuntimeError(f"{kind} timed out after {a.timeout} s: {arg}")
                     time.sleep(0.05)
+            elif kind == "touch":
+                open(arg, "a").close()
+            elif kind == "goto":
+                deadline = time.monotonic() + a.timeout
+                # The URL is printed when the server starts, maybe before it listens.
+                while not (url := url_in(arg)) or not listening(url):
+                    if time.monotonic() > deadline:
+                        raise RuntimeError(f"goto: no http:// URL that answers in {arg} after {a.timeout} s")
+                    time.sleep(0.05)
+                b.call("Page.navigate", {"url": url + a.query})
             elif kind == "shot":
                 b.screenshot(arg)
             elif kind == "canvas":
@@ -170,7 +211,7 @@ def main():
                 print(json.dumps(b.evaluate(arg)))
                 sys.stdout.flush()
             else:
-                raise RuntimeError(f"unknown step '{step}' (wait, trywait, shot, canvas, waitfile, waitgone, eval)")
+                raise RuntimeError(f"unknown step '{step}' (wait, trywait, touch, goto, shot, canvas, waitfile, waitgone, eval)")
         return 0
     except Exception as e:
         print(f"cdp: {e}", file=sys.stderr)

@@ -12,19 +12,33 @@ source "$(dirname "$0")/../runtime/lib.sh"
 source "$(dirname "$0")/view_lib.sh"
 DOMAIN=114
 PORT=18114
+# The browser starts first and opens the page as soon as the supervisor
+# prints its URL: a run of a few seconds would be half over if Chromium
+# started only then on a loaded machine, and the page would miss the frame
+# its snapshot waits for.
+$CDP --url about:blank --query "?snapshot=12" --timeout 150 --size 1280x860 \
+  touch:"$TMP/browser.up" goto:"$TMP/sup.out" wait:'window.atcView && atcView.report().connected' waitfile:"$TMP/run.over" \
+  canvas:"$SHOTS/live.png" shot:"$SHOTS/live_end.png" eval:'atcView.report()' \
+  >"$TMP/report.json" 2>"$TMP/cdp.err" &
+BROWSER=$!
+STARTED_PIDS+=("$BROWSER")
+# Ends the browser (it closes Chromium and removes its profile on SIGTERM).
+stop_browser() { kill -TERM "$BROWSER" 2>/dev/null; wait "$BROWSER"; }
+for ((i = 0; i < 600; i++)); do [ -e "$TMP/browser.up" ] && break; sleep 0.1; done
+[ -e "$TMP/browser.up" ] || { fail "chromium not up in 60 s: $(cat "$TMP/cdp.err")"; stop_browser; finish; }
 "$SUPERVISOR" --case B --density high --policy da+do --sims 3 --seed 1 --domain $DOMAIN --record-tracks \
   --view 127.0.0.1:$PORT --out "$TMP/run" --quiet >"$TMP/sup.out" 2>&1 &
 SUP=$!
 STARTED_PIDS+=("$SUP")
-URL=$(wait_url "$TMP/sup.out" 20) || { fail "the supervisor printed no URL: $(cat "$TMP/sup.out")"; finish; }
+URL=$(wait_url "$TMP/sup.out" 20) || { fail "the supervisor printed no URL: $(cat "$TMP/sup.out")"; stop_browser; finish; }
 ok "supervisor --view printed $URL"
-$CDP --url "${URL}?snapshot=12" --timeout 150 --size 1280x860 \
-  wait:'window.atcView && atcView.report().connected' waitgone:"$SUP" \
-  canvas:"$SHOTS/live.png" shot:"$SHOTS/live_end.png" eval:'atcView.report()' \
-  >"$TMP/report.json" 2>"$TMP/cdp.err" || fail "browser: $(cat "$TMP/cdp.err")"
-[ "$(awk '{print $3}' /proc/"$SUP"/stat 2>/dev/null)" = Z ] || kill -TERM "$SUP" 2>/dev/null  # not over in time
+running() { [ -e /proc/"$1" ] && [ "$(awk '{print $3}' /proc/"$1"/stat 2>/dev/null)" != Z ]; }
+for ((i = 0; i < 1500; i++)); do running "$SUP" || break; sleep 0.1; done
+! running "$SUP" || kill -TERM "$SUP" 2>/dev/null  # not over in 150 s
 wait "$SUP"
 code=$?
+touch "$TMP/run.over"
+wait "$BROWSER" || fail "browser: $(cat "$TMP/cdp.err")"
 [ "$code" = 0 ] && ok "run finished" || fail "supervisor exit $code: $(tail -5 "$TMP/sup.out")"
 python3 - "$TMP/report.json" "$TMP/run/tracks.csv" "$TMP/run/separation_violations.log" <<'PY' \
   && ok "$(cat "$TMP/checked")" || fail "page report against the run's files: $(head -c 400 "$TMP/report.json")"
