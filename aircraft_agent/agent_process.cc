@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "aircraft_agent/exit_codes.h"
 #include "aircraft_agent/state_inbox.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/surveillance/traffic_picture.h"
@@ -97,15 +98,15 @@ class Agent {
             " s (the sweep reader is matched with " + std::to_string(matched.current_count) + " writers; samples lost " +
             std::to_string(lost.total_count) + ", rejected " + std::to_string(rejected.total_count) +
             "; sweeps from other processes dropped " + std::to_string(foreign_) + "); leaving for a replacement");
-        return 4;
+        return kAgentExitNoSweep;
       }
       if (decisions_ == 0 && Clock::now() - start > std::chrono::duration<double>(o_.start_timeout_s)) {
         log("aircraft never appeared within " + std::to_string(o_.start_timeout_s) + " s");
-        return 3;
+        return kAgentExitNeverAppeared;
       }
       waiter_.wait(std::chrono::milliseconds(100));
     }
-    return 130;
+    return kAgentExitStopped;
   }
 
  private:

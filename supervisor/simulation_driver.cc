@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "aircraft_agent/exit_codes.h"
 #include "airspace_sim/random/counter_rng.h"
 #include "airspace_sim/traffic/spawn_schedule.h"
 #include "airspace_sim/util/atomic_file.h"
@@ -22,6 +23,9 @@ namespace atc {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// Replacements of agents no sweep reached that lockstep waits for, per aircraft.
+constexpr std::uint32_t kSweepRetriesAwaited = 2;
 using Clock = std::chrono::steady_clock;
 
 std::string host_name() {
@@ -185,17 +189,18 @@ bool SimulationDriver::start_simulator(Simulation& s) {
 }
 
 void SimulationDriver::publish_roster(AircraftId id, std::uint64_t run_id, std::uint32_t pid, std::uint32_t incarnation,
-                                      const std::string& host) {
+                                      const std::string& host, bool retry_of_first) {
   msg::AgentRoster r;
   r.aircraft_id(id);
   r.run_id(run_id);
   r.agent_pid(pid);
   r.agent_incarnation(incarnation);
   r.host(host.empty() ? host_name() : host);
+  r.retry_of_first(retry_of_first);
   dds_.roster.write(r);
 }
 
-void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t incarnation) {
+void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t incarnation, bool retry_of_first) {
   std::vector<std::string> args{exe_.agent, "--aircraft-id", std::to_string(id), "--incarnation",
                                 std::to_string(incarnation), "--sim-pid", std::to_string(s.sim->pid())};
   for (const std::string& a : common_args(s.seed, s.run_id)) args.push_back(a);
@@ -219,6 +224,7 @@ void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t 
                                                                 first_sweep_timeout_s);
                                });
   slot.incarnation = incarnation;
+  slot.retry_of_first = retry_of_first;
   slot.listed = false;
   slot.end_seen = false;
   list_if_started(s, id, slot);
@@ -228,7 +234,8 @@ void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t 
 /// The roster names an agent once its process id is known.
 void SimulationDriver::list_if_started(const Simulation& s, AircraftId id, AgentSlot& slot) {
   if (slot.listed || slot.process->pid() == 0) return;
-  publish_roster(id, s.run_id, static_cast<std::uint32_t>(slot.process->pid()), slot.incarnation, slot.process->host());
+  publish_roster(id, s.run_id, static_cast<std::uint32_t>(slot.process->pid()), slot.incarnation, slot.process->host(),
+                 slot.retry_of_first);
   slot.listed = true;
 }
 
@@ -308,15 +315,23 @@ bool SimulationDriver::replace_dead_agents(Simulation& s) {
     slot.end_seen = true;  // a remote end may have been noted by pump() already
     const ExitStatus st = *slot.process->status();
     if (st.ok() || s.collector.has_ended(id) || !s.sim->running()) continue;
+    // An agent no sweep reached never answered: its replacement is a second
+    // try at a first agent, and lockstep waits for it (its aircraft does not
+    // hold, the run stays the in-process one), so the roster goes from one
+    // to the other with no "no agent" between. Twice at most, so a host
+    // where sweeps never arrive cannot hold a step up for ever.
+    const bool retry = st.signal == 0 && st.code == kAgentExitNoSweep && (slot.incarnation == 0 || slot.retry_of_first) &&
+                       slot.incarnation < kSweepRetriesAwaited;
     const bool flying = s.collector.is_active(id);
     log(fmt("simulation %d: agent of aircraft %u (pid %d%s%s) ended %s: %s; %sreplacement %u starting", s.index, id,
             slot.process->pid(), slot.process->host().empty() ? "" : " on ", slot.process->host().c_str(),
             flying ? "while its aircraft flies" : "before its aircraft entered", st.describe().c_str(),
-            flying ? "it holds speed, " : "", slot.incarnation + 1));
-    publish_roster(id, s.run_id, 0, slot.incarnation, slot.process->host());
+            retry ? "no sweep reached it, so the step waits for its " : flying ? "it holds speed, " : "", slot.incarnation + 1));
+    if (!retry) publish_roster(id, s.run_id, 0, slot.incarnation, slot.process->host());
     try {
-      launch_agent(s, id, slot.incarnation + 1);
+      launch_agent(s, id, slot.incarnation + 1, retry);
     } catch (const std::exception& e) {
+      if (retry) publish_roster(id, s.run_id, 0, slot.incarnation, slot.process->host());
       log(fmt("simulation %d: cannot start a replacement agent: %s", s.index, e.what()));
       return false;
     }

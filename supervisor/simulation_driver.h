@@ -75,6 +75,7 @@ class SimulationDriver final {
   struct AgentSlot {
     std::unique_ptr<ManagedProcess> process;
     std::uint32_t incarnation = 0;
+    bool retry_of_first = false;  // its predecessors were reached by no sweep (roster retry_of_first)
     bool listed = false;  // on the roster (a remote agent once its launcher gave the pid)
     bool end_seen = false;
   };
@@ -89,8 +90,8 @@ class SimulationDriver final {
                                                 const std::function<RemoteParameters()>& remote);
   bool start_simulator(Simulation& s);
   void publish_roster(AircraftId id, std::uint64_t run_id, std::uint32_t pid, std::uint32_t incarnation,
-                      const std::string& host);
-  void launch_agent(Simulation& s, AircraftId id, std::uint32_t incarnation);
+                      const std::string& host, bool retry_of_first = false);
+  void launch_agent(Simulation& s, AircraftId id, std::uint32_t incarnation, bool retry_of_first = false);
   void list_if_started(const Simulation& s, AircraftId id, AgentSlot& slot);
 
   // The turns of the supervision loop.

@@ -89,7 +89,7 @@ target_link_libraries(atc_observer PRIVATE atc_wire CLI11::CLI11 atc_warnings)
 
 # Multi-process tests: real processes over real DDS, one domain id each.
 foreach(_t lockstep_equals_inprocess noise_profile kill_agent sigterm bad_config foreign_input realtime_deadline
-    supervisor_restart failed_run schedule_continue spawner hub_discovery)
+    supervisor_restart failed_run schedule_continue spawner hub_discovery no_sweep_retry)
   add_test(NAME runtime.${_t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runtime/${_t}_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(runtime.${_t} PROPERTIES TIMEOUT 300 LABELS runtime)
 endforeach()

@@ -21,7 +21,7 @@ for t in lockstep_equals_inprocess kill_agent foreign_input; do
   done
   for i in 0 1; do
     if wait "${PIDS[$i]}"; then echo "ok   $t: copy $((i + 1)) of 2 passed beside the other"
-    else echo "FAIL: $t: copy $((i + 1)) of 2 failed beside the other:"; grep FAIL "$TMP/$t.$([ $i = 0 ] && echo a || echo b).out" | head -5
+    else echo "FAIL: $t: copy $((i + 1)) of 2 failed beside the other:"; grep -E "^(FAIL|why:)" "$TMP/$t.$([ $i = 0 ] && echo a || echo b).out" | head -12
       failures=$((failures + 1)); fi
   done
 done

@@ -6,13 +6,14 @@
 
 namespace atc {
 
-void AdvisoryInbox::set_agent(AircraftId id, std::uint32_t pid, std::uint32_t incarnation) {
+bool AdvisoryInbox::set_agent(AircraftId id, std::uint32_t pid, std::uint32_t incarnation, bool retry_of_first) {
   const auto it = roster_.find(id);
   const bool same = it != roster_.end() && it->second.pid == pid && it->second.incarnation == incarnation;
-  if (!same) roster_[id] = {pid, incarnation, false};
+  if (!same) roster_[id] = {pid, incarnation, false, retry_of_first};
   std::vector<std::pair<msg::SpeedAdvisory, WriterBinding>> again;
   again.swap(held_);
   for (const auto& [a, writer] : again) offer(a, writer);
+  return !same;
 }
 
 void AdvisoryInbox::begin_step(std::int64_t step, std::span<const AircraftId> active) {
@@ -67,7 +68,7 @@ bool AdvisoryInbox::waits_for(AircraftId id) const {
   const auto agent = roster_.find(id);
   if (agent == roster_.end()) return true;  // its first agent is being started
   const Agent& a = agent->second;
-  return a.pid != 0 && (a.incarnation == 0 || a.answered);
+  return a.pid != 0 && (a.incarnation == 0 || a.answered || a.retry_of_first);
 }
 
 std::vector<AircraftId> AdvisoryInbox::awaited() const {

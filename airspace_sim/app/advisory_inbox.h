@@ -30,9 +30,11 @@ class AdvisoryInbox final {
   /// The agent process answering for `id`; pid 0 means none (its aircraft
   /// holds speed and is not waited for). A replacement (incarnation > 0) is
   /// waited for only once it has answered: until then its aircraft holds
-  /// speed and the simulation goes on. Advisories held back because the
-  /// roster did not know the aircraft yet are re-offered.
-  void set_agent(AircraftId id, std::uint32_t pid, std::uint32_t incarnation);
+  /// speed and the simulation goes on; but a `retry_of_first` (its
+  /// predecessors were reached by no sweep and never answered) is waited
+  /// for like a first agent. Advisories held back because the roster did
+  /// not know the aircraft yet are re-offered. True if the entry changed.
+  bool set_agent(AircraftId id, std::uint32_t pid, std::uint32_t incarnation, bool retry_of_first = false);
 
   /// Starts collecting for `step`, from the `active` aircraft.
   void begin_step(std::int64_t step, std::span<const AircraftId> active);
@@ -67,6 +69,7 @@ class AdvisoryInbox final {
     std::uint32_t pid;
     std::uint32_t incarnation;
     bool answered = false;  // has had an advisory accepted
+    bool retry_of_first = false;
   };
   bool waits_for(AircraftId id) const;
   std::string judge(const msg::SpeedAdvisory& a) const;

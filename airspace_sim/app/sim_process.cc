@@ -130,9 +130,8 @@ class SimProcess {
   /// Takes advisories and roster updates until every awaited aircraft has
   /// answered (lockstep) or the step's time is up.
   void collect(Clock::time_point start) {
-    const Clock::time_point deadline =
-        start + (o_.realtime ? step_period()
-                             : std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.advisory_timeout_s)));
+    const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.advisory_timeout_s));
+    Clock::time_point deadline = start + (o_.realtime ? step_period() : timeout);
     std::vector<Received<msg::SpeedAdvisory>> got;
     std::vector<Received<msg::AgentRoster>> roster;
     std::set<AircraftId> timed;  // aircraft whose advisory of this step has its round trip recorded
@@ -142,8 +141,16 @@ class SimProcess {
       for (const auto& r : roster) {
         if (!node_.written_by(r.writer, o_.supervisor_pid)) {
           log_rejection_text("roster entry from a process that is not the supervisor");
-        } else if (r.data.run_id() == o_.run_id) {
-          inbox_.set_agent(r.data.aircraft_id(), r.data.agent_pid(), r.data.agent_incarnation());
+        } else if (r.data.run_id() == o_.run_id &&
+                   inbox_.set_agent(r.data.aircraft_id(), r.data.agent_pid(), r.data.agent_incarnation(),
+                                    r.data.retry_of_first()) &&
+                   !o_.realtime) {
+          // Lockstep: a new agent for an awaited aircraft (a retry of one
+          // that no sweep reached) gets the whole timeout.
+          const std::vector<AircraftId> awaited = inbox_.awaited();
+          if (std::ranges::find(awaited, r.data.aircraft_id()) != awaited.end()) {
+            deadline = std::max(deadline, Clock::now() + timeout);
+          }
         }
       }
       got.swap(unbound_);  // advisories whose writer discovery had not told of yet: again

@@ -77,17 +77,32 @@ TEST_F(AdvisoryInboxTest, RejectsAndCountsEveryKindOfBadAdvisory) {
 }
 
 TEST_F(AdvisoryInboxTest, ADeadAgentsAircraftIsNotWaitedForAndItsReplacementTakesOver) {
+  EXPECT_EQ(inbox.offer(advisory(2, 5, 1002), 2), "");  // it answered step 5
+  const std::vector<AircraftId> both{1, 2};
+  inbox.begin_step(6, both);
   inbox.set_agent(2, 0, 0);  // the supervisor saw it die
   EXPECT_EQ(inbox.without_agent(), std::vector<AircraftId>{2});
-  EXPECT_EQ(inbox.offer(advisory(1, 5, 1001), 1), "");
+  EXPECT_EQ(inbox.offer(advisory(1, 6, 1001), 1), "");
   EXPECT_TRUE(inbox.complete());
   inbox.set_agent(2, 2002, 1);
   EXPECT_TRUE(inbox.complete());  // a starting replacement is not waited for: its aircraft holds
-  EXPECT_NE(inbox.offer(advisory(2, 5, 1002, 0), 2).find("not the agent"), std::string::npos);
-  EXPECT_EQ(inbox.offer(advisory(2, 5, 2002, 1), 2), "");
-  const std::vector<AircraftId> active{1, 2};
-  inbox.begin_step(6, active);
+  EXPECT_NE(inbox.offer(advisory(2, 6, 1002, 0), 2).find("not the agent"), std::string::npos);
+  EXPECT_EQ(inbox.offer(advisory(2, 6, 2002, 1), 2), "");
+  inbox.begin_step(7, both);
   EXPECT_EQ(inbox.awaited(), (std::vector<AircraftId>{1, 2}));  // it answered once: waited for again
+}
+
+TEST_F(AdvisoryInboxTest, ARetryOfAFirstAgentIsWaitedForLikeOne) {
+  // Aircraft 2's agent left because no sweep reached it: lockstep waits for
+  // its retry, so the run still equals the in-process one.
+  EXPECT_TRUE(inbox.set_agent(2, 0, 0));
+  EXPECT_EQ(inbox.awaited(), std::vector<AircraftId>{1});  // no agent now: not waited for
+  EXPECT_TRUE(inbox.set_agent(2, 2002, 1, true));
+  EXPECT_FALSE(inbox.set_agent(2, 2002, 1, true));  // the same entry again: no change
+  EXPECT_EQ(inbox.awaited(), (std::vector<AircraftId>{1, 2}));
+  EXPECT_EQ(inbox.why_awaited(2), "its agent is pid 2002.1, which never answered");
+  EXPECT_EQ(inbox.offer(advisory(2, 5, 2002, 1), 2), "");
+  EXPECT_EQ(inbox.awaited(), std::vector<AircraftId>{1});
 }
 
 TEST(AdvisoryInbox, AnAdvisoryBeforeTheRosterEntryWaitsForIt) {

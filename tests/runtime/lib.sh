@@ -14,6 +14,12 @@ cleanup() {
   for p in "${STARTED_PIDS[@]}"; do kill -TERM "$p" 2>/dev/null; done
   sleep 0.5
   for p in "${STARTED_PIDS[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  # A failed test says what its processes logged about waits that ran out
+  # (the usual cause on a loaded machine), so a CI log alone tells why.
+  if [ "${FAILURES:-0}" -ne 0 ]; then
+    grep -rhE "no radar sweep|never appeared|no sweep after|no advisory from|dropped: nothing heard|found again" "$TMP" \
+      --include='*.log' 2>/dev/null | head -8 | cut -c1-400 | sed 's/^/why: /'
+  fi
   # ATC_KEEP_FAILED=DIR: a failed test's files (logs, results) are moved there to be read.
   if [ -n "${ATC_KEEP_FAILED:-}" ] && [ "${FAILURES:-0}" -ne 0 ]; then
     mkdir -p "$ATC_KEEP_FAILED" && mv "$TMP" "$ATC_KEEP_FAILED/" && echo "kept: $ATC_KEEP_FAILED/$(basename "$TMP")"

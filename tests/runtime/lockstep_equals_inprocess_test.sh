@@ -35,8 +35,14 @@ aircraft=$(body "$TMP/dist/aircraft.csv" | tail -n +2 | wc -l)
 [ "$aircraft" -eq 30 ] && ok "30 aircraft flown" || fail "$aircraft aircraft flown"
 points=$(body "$TMP/dist/tracks.csv" | tail -n +2 | wc -l)
 [ "$points" -gt 1000 ] && ok "tracks.csv: $points points (aircraft x steps)" || fail "tracks.csv: $points points"
-[ "$agents" -eq 30 ] && [ "$pids" -eq 30 ] && ok "30 agent processes, 30 distinct pids" || fail "$agents agent starts, $pids pids"
-grep -q "agent processes started: 30 (replacements: 0)" "$TMP/sup.out" && ok "supervisor counted 30" || fail "supervisor count: $(grep 'agent processes' "$TMP/sup.out")"
+# An agent that no sweep reached (discovery on a loaded machine) leaves and
+# is tried again, waited for (runtime.no_sweep_retry): the same result, an
+# agent process more.
+retries=$(grep -c "no sweep reached it, so the step waits for its replacement" "$TMP/sup.out")
+n=$((30 + retries))
+[ "$agents" -eq "$n" ] && [ "$pids" -eq "$n" ] && ok "$n agent processes, $n distinct pids ($retries tried again: no sweep reached them)" \
+  || fail "$agents agent starts, $pids pids, $retries tried again"
+grep -q "agent processes started: $n (replacements: $retries)" "$TMP/sup.out" && ok "supervisor counted $n" || fail "supervisor count: $(grep 'agent processes' "$TMP/sup.out")"
 wait "$OBS" && grep -qE "^observer: aircraft 30, ended 30, reports ([3-9][0-9]|[0-9]{3,})," "$TMP/observer.out" \
   && ok "observer saw 30 aircraft and their ends: $(cat "$TMP/observer.out")" || fail "observer: $(cat "$TMP/observer.out")"
 [ -z "$(leftovers $DOMAIN)" ] && ok "no process left" || fail "processes left: $(leftovers $DOMAIN)"
