@@ -74,7 +74,7 @@ class Agent {
     log("started (pid " + std::to_string(::getpid()) + ", policy " + o_.policy.name + ", surveillance " +
         describe(picture_.model()) + ")");
     const auto start = Clock::now();
-    Stall stall{start};
+    Stall stall{start, std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.first_sweep_timeout_s))};
     while (!stop_.load()) {
       if (take_sweeps()) return finish("run ended", true);
       if (stall.stuck(inbox_.latest_step(), decisions_ > 0)) log_stall();
@@ -112,12 +112,15 @@ class Agent {
  private:
   void log(const std::string& m) const { log_line(name_, m); }
 
-  /// Once per step that is followed by no sweep for kStallAfter after this
-  /// agent answered it: in lockstep the simulator waits for an answer, so
-  /// a missing next step means its answer, or the next sweep, is lost.
+  /// Once per step that is followed by no sweep for `after` once this agent
+  /// answered it: in lockstep the simulator waits for every answer, so a
+  /// next step that long missing means an answer (this one or another's) or
+  /// the next sweep is lost. `after` is the first-sweep timeout, which the
+  /// supervisor scales with the run's aircraft: a wave of new agents at 500
+  /// held steps up for 36-39 s, and 30 s made 700 such lines.
   struct Stall {
-    static constexpr auto kStallAfter = std::chrono::seconds(30);
     Clock::time_point since;
+    Clock::duration after;
     std::int64_t step = -1;
     bool said = false;
     bool stuck(std::int64_t latest, bool answering) {
@@ -128,7 +131,7 @@ class Agent {
         said = false;
         return false;
       }
-      if (!answering || said || now - since < kStallAfter) return false;
+      if (!answering || said || now - since < after) return false;
       said = true;
       return true;
     }
@@ -141,9 +144,9 @@ class Agent {
     eprosima::fastdds::dds::SubscriptionMatchedStatus sub;
     sweeps_.raw()->get_subscription_matched_status(sub);
     const bool acked = advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 0)) == ReturnCode_t::RETCODE_OK;
-    log(fmt("no sweep after step %lld for %lld s since it answered step %lld: the advisory writer is matched with %d readers "
+    log(fmt("no sweep after step %lld for %.0f s since it answered step %lld: the advisory writer is matched with %d readers "
             "(%s acknowledged), the sweep reader with %d writers",
-            static_cast<long long>(inbox_.latest_step()), static_cast<long long>(Stall::kStallAfter.count()),
+            static_cast<long long>(inbox_.latest_step()), o_.first_sweep_timeout_s,
             static_cast<long long>(decided_step_), pub.current_count, acked ? "all" : "not all", sub.current_count));
   }
 
