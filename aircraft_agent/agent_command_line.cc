@@ -1,5 +1,7 @@
 #include "aircraft_agent/agent_command_line.h"
 
+#include "aircraft_agent/exit_codes.h"
+
 #include "airspace_sim/cli/data_dir_option.h"
 #include "airspace_sim/scenario/scenario_error.h"
 #include "airspace_sim/util/log.h"
@@ -45,9 +47,9 @@ int agent_main(const AgentOptions& o, const AgentPreload* preload) {
     log_line(who, e.what());
   } catch (const std::exception& e) {
     log_line(who, std::string("error: ") + e.what());
-    return 1;
+    return kAgentExitFailure;
   }
-  return 2;
+  return kAgentExitBadConfig;
 }
 
 }  // namespace atc

@@ -203,7 +203,7 @@ class Agent {
     const double start = decisions_ > 0 ? cpu_at_first_decision_ms_ : total;
     log(fmt("cpu %.1f ms: %.1f ms to the first decision, %.1f ms over %ld decisions, %.1f ms of it deciding", total,
             start, total - start, decisions_, deciding_cpu_ms_));
-    return 0;
+    return kAgentExitDone;
   }
 
   void decide(std::int64_t k) {

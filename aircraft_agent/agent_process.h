@@ -55,8 +55,8 @@ std::string preload_key(const ScenarioChoice& scenario, const PolicyOptions& pol
 /// nn::ModelError, std::invalid_argument).
 AgentPreload load_agent_preload(const ScenarioChoice& scenario, const PolicyOptions& policy);
 
-/// Returns the exit code (exit_codes.h): 0 aircraft or run ended, 3 the
-/// aircraft never appeared, 4 no sweep arrived, 130 stopped, 1 runtime failure. With
+/// Returns the exit code (exit_codes.h): done, never appeared, no sweep,
+/// stopped; it throws where agent_main returns failure or bad config. With
 /// `preload` (its key must be the options'), the sector and policy are
 /// taken from it instead of being loaded.
 int run_aircraft_agent(const AgentOptions& options, const std::atomic<bool>& stop,

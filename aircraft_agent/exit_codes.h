@@ -7,6 +7,7 @@ namespace atc {
 
 inline constexpr int kAgentExitDone = 0;            // its aircraft or the run ended
 inline constexpr int kAgentExitFailure = 1;         // a runtime failure (said on stderr)
+inline constexpr int kAgentExitBadConfig = 2;       // its scenario, model or options are unusable
 inline constexpr int kAgentExitNeverAppeared = 3;   // its aircraft never appeared (start timeout)
 /// No sweep of the simulator reached it (first-sweep timeout): it never
 /// answered, so its replacement is a second try at a first agent (the

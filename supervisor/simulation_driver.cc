@@ -23,10 +23,10 @@ namespace atc {
 namespace {
 
 namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
 
 /// Replacements of agents no sweep reached that lockstep waits for, per aircraft.
 constexpr std::uint32_t kSweepRetriesAwaited = 2;
-using Clock = std::chrono::steady_clock;
 
 std::string host_name() {
   char buf[256] = {0};

@@ -144,13 +144,10 @@ class SimProcess {
         } else if (r.data.run_id() == o_.run_id &&
                    inbox_.set_agent(r.data.aircraft_id(), r.data.agent_pid(), r.data.agent_incarnation(),
                                     r.data.retry_of_first()) &&
-                   !o_.realtime) {
-          // Lockstep: a new agent for an awaited aircraft (a retry of one
-          // that no sweep reached) gets the whole timeout.
-          const std::vector<AircraftId> awaited = inbox_.awaited();
-          if (std::ranges::find(awaited, r.data.aircraft_id()) != awaited.end()) {
-            deadline = std::max(deadline, Clock::now() + timeout);
-          }
+                   r.data.retry_of_first() && !o_.realtime) {
+          // Lockstep: the retry of an agent that no sweep reached gets the
+          // whole timeout (the first one used part of it up leaving).
+          deadline = std::max(deadline, Clock::now() + timeout);
         }
       }
       got.swap(unbound_);  // advisories whose writer discovery had not told of yet: again
