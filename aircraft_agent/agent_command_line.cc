@@ -27,6 +27,10 @@ void add_agent_options(CLI::App& app, AgentOptions& o, std::string& qos) {
   app.add_option("--first-sweep-timeout", o.first_sweep_timeout_s,
                  "Seconds to wait for the simulator's first radar sweep before leaving (exit 4) for a replacement")
       ->check(finite_positive());
+  app.add_option("--sweep-gap-timeout", o.sweep_gap_timeout_s,
+                 "Seconds without a newer sweep after which the agent leaves (exit 4) for a replacement "
+                 "(0: 60 + the first-sweep timeout; the supervisor passes its simulator's step timeout + it)")
+      ->check(finite_in(0.0, 1e6));
   app.add_option("--sim-pid", o.sim_pid, "Take radar sweeps only from this process (0: any)");
   app.add_option("--deadline", o.deadline_s, "Real time: seconds within which each advisory is due (0: none)")
       ->check(finite_in(0.0, 3600.0));

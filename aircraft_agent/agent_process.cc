@@ -10,6 +10,7 @@
 
 #include "aircraft_agent/exit_codes.h"
 #include "aircraft_agent/state_inbox.h"
+#include "aircraft_agent/sweep_gap.h"
 #include "airspace_sim/scenario/scenario_file.h"
 #include "airspace_sim/surveillance/traffic_picture.h"
 #include "airspace_sim/util/format.h"
@@ -48,6 +49,7 @@ class Agent {
         policy_(policy_bundle_.factory()),
         node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "aircraft_agent_" + std::to_string(o.aircraft),
                 .id_search_start = o.aircraft,
+                .announce_only_to = wire::kSimParticipantId,  // the supervisor has nothing for an agent
                 .on_peer_event =
                     [this](wire::PeerEvent e, const std::string& peer) {
                       log("peer " + peer + (e == wire::PeerEvent::kDropped ? " dropped: nothing heard from it for its lease"
@@ -74,10 +76,20 @@ class Agent {
     log("started (pid " + std::to_string(::getpid()) + ", policy " + o_.policy.name + ", surveillance " +
         describe(picture_.model()) + ")");
     const auto start = Clock::now();
-    Stall stall{start, std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.first_sweep_timeout_s))};
+    const double gap_s = o_.sweep_gap_timeout_s > 0.0 ? o_.sweep_gap_timeout_s : 60.0 + o_.first_sweep_timeout_s;
+    SweepGap gap(start, seconds(o_.first_sweep_timeout_s), seconds(gap_s));
     while (!stop_.load()) {
       if (take_sweeps()) return finish("run ended", true);
-      if (stall.stuck(inbox_.latest_step(), decisions_ > 0)) log_stall();
+      switch (gap.check(inbox_.latest_step(), decisions_ > 0, Clock::now())) {
+        case SweepGap::kStall:
+          log_stall(o_.first_sweep_timeout_s, "");
+          break;
+        case SweepGap::kCutOff:
+          log_stall(gap_s, "; leaving for a replacement (the sweep-gap timeout)");
+          return kAgentExitNoSweep;
+        case SweepGap::kFine:
+          break;
+      }
       // The newest sweep asks for this step's advisory, if the aircraft is in it.
       const std::int64_t k = inbox_.latest_step();
       if (k > decided_step_) {
@@ -112,42 +124,23 @@ class Agent {
  private:
   void log(const std::string& m) const { log_line(name_, m); }
 
-  /// Once per step that is followed by no sweep for `after` once this agent
-  /// answered it: in lockstep the simulator waits for every answer, so a
-  /// next step that long missing means an answer (this one or another's) or
-  /// the next sweep is lost. `after` is the first-sweep timeout, which the
-  /// supervisor scales with the run's aircraft: a wave of new agents at 500
-  /// held steps up for 36-39 s, and 30 s made 700 such lines.
-  struct Stall {
-    Clock::time_point since;
-    Clock::duration after;
-    std::int64_t step = -1;
-    bool said = false;
-    bool stuck(std::int64_t latest, bool answering) {
-      const auto now = Clock::now();
-      if (latest != step) {
-        step = latest;
-        since = now;
-        said = false;
-        return false;
-      }
-      if (!answering || said || now - since < after) return false;
-      said = true;
-      return true;
-    }
-  };
+  static Clock::duration seconds(double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  }
 
   /// Where the answer may be stuck: the writer's and the reader's matches.
-  void log_stall() {
+  void log_stall(double waited_s, const std::string& then) {
     eprosima::fastdds::dds::PublicationMatchedStatus pub;
     advisories_.raw()->get_publication_matched_status(pub);
     eprosima::fastdds::dds::SubscriptionMatchedStatus sub;
     sweeps_.raw()->get_subscription_matched_status(sub);
     const bool acked = advisories_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 0)) == ReturnCode_t::RETCODE_OK;
-    log(fmt("no sweep after step %lld for %.0f s since it answered step %lld: the advisory writer is matched with %d readers "
-            "(%s acknowledged), the sweep reader with %d writers",
-            static_cast<long long>(inbox_.latest_step()), o_.first_sweep_timeout_s,
-            static_cast<long long>(decided_step_), pub.current_count, acked ? "all" : "not all", sub.current_count));
+    const std::string answered = decided_step_ >= 0 ? fmt("it answered step %lld", static_cast<long long>(decided_step_))
+                                                    : std::string("it has not answered");
+    log(fmt("no sweep after step %lld for %.0f s (%s): the advisory writer is matched with %d readers "
+            "(%s acknowledged), the sweep reader with %d writers%s",
+            static_cast<long long>(inbox_.latest_step()), waited_s, answered.c_str(), pub.current_count,
+            acked ? "all" : "not all", sub.current_count, then.c_str()));
   }
 
   /// Takes the sweeps that arrived: the simulator's go to the inbox, others

@@ -36,6 +36,15 @@ struct AgentOptions {
   // once: 21 agents started within one second of a steady:50 run never
   // received a sweep, while their replacements received them at once.
   double first_sweep_timeout_s = 30.0;
+  // Leave (exit 4) if, after a sweep, no newer one arrived for this long:
+  // the sweeps stopped reaching this process. A healthy lockstep run sends
+  // one at least every simulator step timeout (60 s by default), so the
+  // supervisor passes that plus the first-sweep timeout. Seen once at 500
+  // agents: an agent that had taken a few sweeps received no user data
+  // again (its discovery traffic still flowed), and the simulator held its
+  // aircraft 60 s a step until the agent was ended by hand. 0: 60 s plus
+  // the first-sweep timeout.
+  double sweep_gap_timeout_s = 0.0;
   std::string trace_path;          // optional CSV: every observation and decision
 };
 

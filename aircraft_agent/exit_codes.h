@@ -9,8 +9,9 @@ inline constexpr int kAgentExitDone = 0;            // its aircraft or the run e
 inline constexpr int kAgentExitFailure = 1;         // a runtime failure (said on stderr)
 inline constexpr int kAgentExitBadConfig = 2;       // its scenario, model or options are unusable
 inline constexpr int kAgentExitNeverAppeared = 3;   // its aircraft never appeared (start timeout)
-/// No sweep of the simulator reached it (first-sweep timeout): it never
-/// answered, so its replacement is a second try at a first agent (the
+/// No sweep of the simulator reached it (first-sweep timeout), or none
+/// since the last one for its sweep-gap timeout: its answers cannot be
+/// counted on, so its replacement is a second try at a first agent (the
 /// supervisor says so on the roster, and lockstep waits for it).
 inline constexpr int kAgentExitNoSweep = 4;
 inline constexpr int kAgentExitStopped = 130;       // SIGINT or SIGTERM

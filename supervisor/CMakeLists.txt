@@ -19,3 +19,7 @@ target_link_libraries(atc_launcher PRIVATE atc_supervisor atc_warnings)
 # The floor the runtime bench compares against: one process, one participant.
 add_executable(atc_participant_floor bench/participant_floor.cc)
 target_link_libraries(atc_participant_floor PRIVATE atc_wire CLI11::CLI11 atc_warnings)
+
+# The floor of lockstep fan-out without DDS: N processes over UDP loopback.
+add_executable(atc_fanout_floor bench/fanout_floor.cc)
+target_link_libraries(atc_fanout_floor PRIVATE Boost::headers CLI11::CLI11 atc_warnings)

@@ -214,6 +214,9 @@ void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t 
   // held until a replacement came. So 0.15 s per aircraft, never under 30 s.
   const double first_sweep_timeout_s = std::max(30.0, 0.15 * sector_->scenario().traffic.total_aircraft);
   args.insert(args.end(), {"--first-sweep-timeout", fmt("%.17g", first_sweep_timeout_s)});
+  // A healthy run sends a sweep at least every simulator step timeout; an
+  // agent that waited that long plus the first-sweep timeout is cut off.
+  args.insert(args.end(), {"--sweep-gap-timeout", fmt("%.17g", o_.advisory_timeout_s + first_sweep_timeout_s)});
   // DDS-Security: this agent's own identity, minted now; its --secure points at it (agent_minting.h).
   minter_.use_for_agent(args, {.aircraft = id, .run_id = s.run_id, .incarnation = incarnation});
   AgentSlot& slot = s.agents[id];
@@ -315,7 +318,8 @@ bool SimulationDriver::replace_dead_agents(Simulation& s) {
     slot.end_seen = true;  // a remote end may have been noted by pump() already
     const ExitStatus st = *slot.process->status();
     if (st.ok() || s.collector.has_ended(id) || !s.sim->running()) continue;
-    // An agent no sweep reached never answered: its replacement is a second
+    // An agent no sweep reached (or none for its sweep-gap timeout) cannot
+    // be counted on to answer: its replacement is a second
     // try at a first agent, and lockstep waits for it (its aircraft does not
     // hold, the run stays the in-process one), so the roster goes from one
     // to the other with no "no agent" between. Twice at most, so a host
@@ -326,7 +330,7 @@ bool SimulationDriver::replace_dead_agents(Simulation& s) {
     log(fmt("simulation %d: agent of aircraft %u (pid %d%s%s) ended %s: %s; %sreplacement %u starting", s.index, id,
             slot.process->pid(), slot.process->host().empty() ? "" : " on ", slot.process->host().c_str(),
             flying ? "while its aircraft flies" : "before its aircraft entered", st.describe().c_str(),
-            retry ? "no sweep reached it, so the step waits for its " : flying ? "it holds speed, " : "", slot.incarnation + 1));
+            retry ? "sweeps did not reach it, so the step waits for its " : flying ? "it holds speed, " : "", slot.incarnation + 1));
     if (!retry) publish_roster(id, s.run_id, 0, slot.incarnation, slot.process->host());
     try {
       launch_agent(s, id, slot.incarnation + 1, retry);

@@ -48,6 +48,7 @@ add_executable(atc_runtime_unit_tests
   runtime/port_mapping_test.cc
   runtime/launch_args_test.cc
   runtime/security_test.cc
+  runtime/sweep_gap_test.cc
   runtime/sweep_size_test.cc
   runtime/supervisor_parts_test.cc
   runtime/spawner_test.cc

@@ -79,7 +79,16 @@
          picture (delay + coast <= 7 updates). The reader keeps all: a
          foreign writer flooding the topic must not push the simulator's
          sweep out before the agent takes it (the agent then drops samples of
-         other processes). -->
+         other processes).
+         No heartbeat piggybacked on its data: Fast DDS 2.9 adds one
+         addressed to every matched reader after each DATA it sends once its
+         history is full (KEEP_LAST 8: from the 8th step on), even a DATA to
+         one late joiner, and every reader must answer it with an ACKNACK.
+         With N agents that made ~10 heartbeats to all per new agent (its
+         transient-local history), N^2 datagrams a wave of arrivals: at 200
+         agents, 29 heartbeats a step reached each agent. Without them a
+         reader acknowledges on the periodic heartbeat (100 ms), which also
+         tells it of a lost sweep, as before. -->
     <data_writer profile_name="radar_sweep_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
@@ -88,6 +97,7 @@
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
       </qos>
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>

@@ -108,4 +108,19 @@ void apply_discovery(int domain_id, int participant_id, eprosima::fastdds::dds::
   wire.builtin.initialPeersList.clear();
 }
 
+void announce_only_to(int domain_id, int peer_id, eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  auto& wire = qos.wire_protocol();
+  auto& peers = wire.builtin.initialPeersList;
+  if (peers.empty()) return;  // the hub's clients: the server is their only peer already
+  for (const rtps::Locator_t& l : peers) {
+    const bool one_host = l.kind == LOCATOR_KIND_UDPv4 && l.port == 0 && rtps::IPLocator::isLocal(l);
+    if (!one_host) return;
+  }
+  rtps::Locator_t peer;
+  rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
+  peer.port = wire.port.getUnicastPort(static_cast<std::uint32_t>(domain_id), static_cast<std::uint32_t>(peer_id));
+  peers.clear();
+  peers.push_back(peer);
+}
+
 }  // namespace atc::wire

@@ -70,4 +70,15 @@ std::string describe_discovery(const std::string& value);
 /// any other a client. Throws WireError naming a malformed value.
 void apply_discovery(int domain_id, int participant_id, eprosima::fastdds::dds::DomainParticipantQos& qos);
 
+/// Simple discovery on one host: makes this participant announce itself to
+/// participant `peer_id`'s metatraffic port alone, not to every fixed id of
+/// the profile (supervisor and simulator). An agent needs the simulator
+/// only: no endpoint of the supervisor matches an agent's, and Fast DDS 2.9
+/// has every peer resend its DATA(p) to every participant it knows each time
+/// one arrives (above), so an agent the supervisor knew cost every agent in
+/// the air one more datagram per arrival. Changes only the one-host form of
+/// the profile's list (127.0.0.1 without a port); the hub, a LAN profile or
+/// a list with ports is left as it is. Call after apply_discovery().
+void announce_only_to(int domain_id, int peer_id, eprosima::fastdds::dds::DomainParticipantQos& qos);
+
 }  // namespace atc::wire

@@ -82,6 +82,7 @@ Node::Node(const NodeOptions& options) : options_(options) {
   const PortMapping ports_mapping = current_port_mapping();  // port_mapping.h: standard unless a run needs more
   apply_port_mapping(ports_mapping, options.domain_id, qos);  // throws if the domain's ports would pass 65535
   apply_discovery(options.domain_id, options.participant_id, qos);  // discovery.h: simple, or the supervisor's hub
+  if (options.announce_only_to >= 0) announce_only_to(options.domain_id, options.announce_only_to, qos);
   check_identity(options.security);  // a wrong file would fail creation without a word
   apply_security(options.security, qos);
   if (options.adjust_participant) options.adjust_participant(qos);

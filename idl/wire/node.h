@@ -64,6 +64,10 @@ struct NodeOptions {
   /// that one which just ended left, while its peers still hold the ended
   /// one's discovery data until its lease expires.
   std::uint32_t id_search_start = 0;
+  /// Simple discovery on one host: announce to this participant id alone
+  /// (agents: kSimParticipantId), not to every fixed id (discovery.h,
+  /// announce_only_to). -1: the profile's list.
+  int announce_only_to = -1;
   /// Optional change to the profile's participant QoS before creation (a
   /// test's rogue participant announces itself to every port of the domain).
   std::function<void(dds::DomainParticipantQos&)> adjust_participant = {};

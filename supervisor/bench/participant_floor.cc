@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     // Never destroyed, as an agent's: the process ends without the goodbye.
-    new atc::wire::Node({.domain_id = domain, .qos_profile = qos, .name = "participant_floor", .id_search_start = id_hint});
+    new atc::wire::Node({.domain_id = domain, .qos_profile = qos, .name = "participant_floor", .id_search_start = id_hint,
+                            .announce_only_to = atc::wire::kSimParticipantId});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "atc_participant_floor: %s\n", e.what());
     return 1;

@@ -38,7 +38,7 @@ points=$(body "$TMP/dist/tracks.csv" | tail -n +2 | wc -l)
 # An agent that no sweep reached (discovery on a loaded machine) leaves and
 # is tried again, waited for (runtime.no_sweep_retry): the same result, an
 # agent process more.
-retries=$(grep -c "no sweep reached it, so the step waits for its replacement" "$TMP/sup.out")
+retries=$(grep -c "sweeps did not reach it, so the step waits for its replacement" "$TMP/sup.out")
 n=$((30 + retries))
 [ "$agents" -eq "$n" ] && [ "$pids" -eq "$n" ] && ok "$n agent processes, $n distinct pids ($retries tried again: no sweep reached them)" \
   || fail "$agents agent starts, $pids pids, $retries tried again"

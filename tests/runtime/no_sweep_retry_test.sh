@@ -32,7 +32,7 @@ for id in 0 3; do
   grep -q "aircraft_agent $id\.0: no radar sweep from the simulator within 3\.0* s .*sweeps from other processes dropped [1-9]" \
     "$TMP/dist/logs/sim_0000_agents.log" && ok "agent $id.0 left: no sweep counted as the simulator's within 3 s" \
     || fail "agent $id.0: $(grep "aircraft_agent $id\.0" "$TMP/dist/logs/sim_0000_agents.log" | tail -2)"
-  grep -q "agent of aircraft $id .*exit code 4; no sweep reached it, so the step waits for its replacement 1 starting" "$TMP/sup.out" \
+  grep -q "agent of aircraft $id .*exit code 4; sweeps did not reach it, so the step waits for its replacement 1 starting" "$TMP/sup.out" \
     && ok "supervisor: $(grep -o "agent of aircraft $id .*" "$TMP/sup.out" | cut -c1-150)" || fail "supervisor log for $id: $(grep "aircraft $id " "$TMP/sup.out")"
 done
 grep -q "agent processes started: 14 (replacements: 2)" "$TMP/sup.out" && ok "14 agent processes for 12 aircraft, 2 replacements" \
