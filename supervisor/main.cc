@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
       ->check(atc::finite_in(0.0, 600.0));
   app.add_option("--max-waiting-agents", o.max_waiting_agents, "Agents started ahead and waiting, at most")
       ->check(CLI::Range(1, 10000));
-  app.add_option("--advisory-timeout", o.advisory_timeout_s, "Lockstep: seconds airspace_sim waits for an advisory")
+  app.add_option("--advisory-timeout", o.advisory_timeout_s,
+                 "Lockstep: seconds airspace_sim waits for an advisory (default 60, or a new agent's first-sweep "
+                 "timeout + 15 when longer: 0.15 s per aircraft + 15)")
       ->check(atc::finite_positive());
   app.add_option("--max-forced-holds", o.max_forced_holds,
                  "Fail the run (exit 3; its results are written, but are not the policy's) when more than this "

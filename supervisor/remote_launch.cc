@@ -50,10 +50,11 @@ msg::LaunchRun run_of(const SupervisorOptions& o, int index, std::uint64_t seed)
 
 }  // namespace
 
-RemoteParameters remote_simulator_parameters(const SupervisorOptions& o, int index, std::uint64_t seed) {
+RemoteParameters remote_simulator_parameters(const SupervisorOptions& o, int index, std::uint64_t seed,
+                                             double step_timeout_s) {
   RemoteParameters p;
   p.run = run_of(o, index, seed);
-  p.simulator.advisory_timeout_s(o.advisory_timeout_s);
+  p.simulator.advisory_timeout_s(step_timeout_s);
   p.simulator.supervisor_pid(static_cast<std::uint32_t>(::getpid()));
   p.simulator.write_stats(o.sim_stats);
   return p;

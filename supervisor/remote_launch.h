@@ -16,7 +16,8 @@ namespace atc {
 
 /// Simulation `index` (seed `seed`) of the run `o`. Throws
 /// std::invalid_argument if a name does not fit the wire's bounds.
-RemoteParameters remote_simulator_parameters(const SupervisorOptions& o, int index, std::uint64_t seed);
+RemoteParameters remote_simulator_parameters(const SupervisorOptions& o, int index, std::uint64_t seed,
+                                             double step_timeout_s);
 /// The agent of that simulation; `sim_pid` its simulator, `deadline_s` its
 /// real-time deadline (0: lockstep), `first_sweep_timeout_s` how long it
 /// waits for its first sweep (as a local agent's --first-sweep-timeout).

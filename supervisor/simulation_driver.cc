@@ -165,14 +165,14 @@ std::unique_ptr<ManagedProcess> SimulationDriver::start_process(msg::LaunchProgr
 bool SimulationDriver::start_simulator(Simulation& s) {
   std::vector<std::string> args{exe_.sim};
   for (const std::string& a : common_args(s.seed, s.run_id)) args.push_back(a);
-  args.insert(args.end(), {"--advisory-timeout", fmt("%g", o_.advisory_timeout_s), "--supervisor-pid",
+  args.insert(args.end(), {"--advisory-timeout", fmt("%g", step_timeout_s()), "--supervisor-pid",
                            std::to_string(::getpid())});
   if (o_.realtime) args.insert(args.end(), {"--realtime", "--time-scale", fmt("%g", o_.time_scale)});
   if (o_.sim_stats) args.insert(args.end(), {"--stats", s.stem + "_stats.json"});
   try {
     s.sim = start_process(msg::AIRSPACE_SIM, kSimProcessKey, 0, s.run_id, args, s.stem + ".log",
                           o_.sim_host.empty() ? "local" : o_.sim_host,
-                          [&] { return remote_simulator_parameters(o_, s.index, s.seed); });
+                          [&] { return remote_simulator_parameters(o_, s.index, s.seed, step_timeout_s()); });
   } catch (const std::exception& e) {
     log(fmt("simulation %d: cannot start airspace_sim: %s", s.index, e.what()));
     return false;
@@ -200,6 +200,21 @@ void SimulationDriver::publish_roster(AircraftId id, std::uint64_t run_id, std::
   dds_.roster.write(r);
 }
 
+// Discovery slows with the processes on the host: with ~500 on 2 cores a new
+// agent could wait past 30 s for its first sweep, leave, and its aircraft
+// held until a replacement came. So 0.15 s per aircraft, never under 30 s.
+double SimulationDriver::first_sweep_timeout_s() const {
+  return std::max(30.0, 0.15 * sector_->scenario().traffic.total_aircraft);
+}
+
+// A first agent that discovery never joined leaves after its first-sweep
+// timeout and is retried; the step waits for the retry (retry_of_first) only
+// while it still waits at all. At 60 s a steady:500 run (first-sweep
+// timeout 75 s) held such an aircraft for a step before its retry came.
+double SimulationDriver::step_timeout_s() const {
+  return o_.advisory_timeout_s > 0.0 ? o_.advisory_timeout_s : std::max(60.0, first_sweep_timeout_s() + 15.0);
+}
+
 void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t incarnation, bool retry_of_first) {
   std::vector<std::string> args{exe_.agent, "--aircraft-id", std::to_string(id), "--incarnation",
                                 std::to_string(incarnation), "--sim-pid", std::to_string(s.sim->pid())};
@@ -209,14 +224,11 @@ void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t 
   const double deadline_s = o_.realtime ? 1.5 * sector_->decision_interval_s() / o_.time_scale : 0.0;
   if (o_.realtime) args.insert(args.end(), {"--deadline", fmt("%.17g", deadline_s)});
   if (o_.agent_traces) args.insert(args.end(), {"--trace", s.stem + fmt("_aircraft_%03u.%u.trace.csv", id, incarnation)});
-  // Discovery slows with the processes on the host: with ~500 on 2 cores a new
-  // agent could wait past 30 s for its first sweep, leave, and its aircraft
-  // held until a replacement came. So 0.15 s per aircraft, never under 30 s.
-  const double first_sweep_timeout_s = std::max(30.0, 0.15 * sector_->scenario().traffic.total_aircraft);
+  const double first_sweep_timeout_s = this->first_sweep_timeout_s();
   args.insert(args.end(), {"--first-sweep-timeout", fmt("%.17g", first_sweep_timeout_s)});
   // A healthy run sends a sweep at least every simulator step timeout; an
   // agent that waited that long plus the first-sweep timeout is cut off.
-  args.insert(args.end(), {"--sweep-gap-timeout", fmt("%.17g", o_.advisory_timeout_s + first_sweep_timeout_s)});
+  args.insert(args.end(), {"--sweep-gap-timeout", fmt("%.17g", step_timeout_s() + first_sweep_timeout_s)});
   // DDS-Security: this agent's own identity, minted now; its --secure points at it (agent_minting.h).
   minter_.use_for_agent(args, {.aircraft = id, .run_id = s.run_id, .incarnation = incarnation});
   AgentSlot& slot = s.agents[id];

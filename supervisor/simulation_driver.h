@@ -92,6 +92,13 @@ class SimulationDriver final {
   void publish_roster(AircraftId id, std::uint64_t run_id, std::uint32_t pid, std::uint32_t incarnation,
                       const std::string& host, bool retry_of_first = false);
   void launch_agent(Simulation& s, AircraftId id, std::uint32_t incarnation, bool retry_of_first = false);
+  /// How long a new agent waits for its first sweep: 0.15 s per aircraft
+  /// of the run, at least 30 s.
+  double first_sweep_timeout_s() const;
+  /// Lockstep's wait for an advisory (airspace_sim --advisory-timeout):
+  /// --advisory-timeout, or by default 60 s or the first-sweep timeout +
+  /// 15 s if longer.
+  double step_timeout_s() const;
   void list_if_started(const Simulation& s, AircraftId id, AgentSlot& slot);
 
   // The turns of the supervision loop.

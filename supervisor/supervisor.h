@@ -36,7 +36,7 @@ struct SupervisorOptions {
   double time_scale = 1.0;
   double launch_lead_s = 1.5;      // wall seconds an agent starts before its aircraft
   int max_waiting_agents = 6;      // agents started and still waiting for their aircraft, at most
-  double advisory_timeout_s = 60.0;
+  double advisory_timeout_s = 0.0;  // 0: 60 s, or a new agent's first-sweep timeout + 15 s if longer
   double max_forced_holds = 0.5;   // share of aircraft-steps held for want of an advisory above which the run fails
   std::string out_dir;
   std::string sim_binary;          // default: next to the supervisor's own build

@@ -3,7 +3,9 @@
 // client whose writer and reader match through it.
 #include <gtest/gtest.h>
 
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -164,6 +166,53 @@ TEST(Discovery, AClientMatchesThroughTheHub) {
     if (waiter.wait(std::chrono::milliseconds(500))) reader.take(got);
   }
   EXPECT_EQ(got.size(), 1u) << "the sample did not arrive over the hub's match";
+}
+
+}  // namespace
+}  // namespace atc
+
+namespace atc {
+namespace {
+
+/// The one-host profile's participant QoS, as a Node starts from.
+wire::dds::DomainParticipantQos one_host_qos() {
+  wire::load_qos_profile(clean_profile());
+  wire::dds::DomainParticipantQos qos;
+  EXPECT_EQ(wire::dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile("atc_participant", qos),
+            ReturnCode_t::RETCODE_OK);
+  return qos;
+}
+
+TEST(Discovery, AnAgentAnnouncesToTheSimulatorAlone) {
+  DiscoveryEnv env(nullptr);
+  auto qos = one_host_qos();
+  const auto& peers = qos.wire_protocol().builtin.initialPeersList;
+  ASSERT_EQ(peers.size(), 1u);
+  EXPECT_EQ(peers.begin()->port, 0u) << "the profile lists 127.0.0.1 without a port: the fixed ids' ports";
+  wire::announce_only_to(7, wire::kSimParticipantId, qos);
+  ASSERT_EQ(peers.size(), 1u);
+  EXPECT_EQ(rtps::IPLocator::toIPv4string(*peers.begin()), "127.0.0.1");
+  EXPECT_EQ(peers.begin()->port, qos.wire_protocol().port.getUnicastPort(7, wire::kSimParticipantId));
+}
+
+TEST(Discovery, AnnounceOnlyToLeavesOtherListsAlone) {
+  DiscoveryEnv env(nullptr);
+  // A LAN profile's hosts: kept, every one of them.
+  auto lan = one_host_qos();
+  auto& peers = lan.wire_protocol().builtin.initialPeersList;
+  peers.clear();
+  rtps::Locator_t host;
+  rtps::IPLocator::setIPv4(host, 10, 77, 0, 2);
+  peers.push_back(host);
+  wire::announce_only_to(7, wire::kSimParticipantId, lan);
+  ASSERT_EQ(peers.size(), 1u);
+  EXPECT_EQ(rtps::IPLocator::toIPv4string(*peers.begin()), "10.77.0.2");
+  EXPECT_EQ(peers.begin()->port, 0u);
+  // A hub client has no list: it stays without one.
+  auto client = one_host_qos();
+  client.wire_protocol().builtin.initialPeersList.clear();
+  wire::announce_only_to(7, wire::kSimParticipantId, client);
+  EXPECT_TRUE(client.wire_protocol().builtin.initialPeersList.empty());
 }
 
 }  // namespace
