@@ -48,8 +48,9 @@ std::string choose_discovery(bool hub_possible) {
   std::string asked = env == nullptr ? "" : env;
   if (asked.empty() || asked == "auto") {
     // The hub where the run is past the standard ports anyway (a tool with
-    // default settings could not join it either), simple discovery below.
-    asked = current_port_mapping() == PortMapping::kStandard ? "simple" : "hub";
+    // default settings could not join it either) but not in the vast
+    // mapping's ~500 processes, where it starves (discovery.h).
+    asked = current_port_mapping() == PortMapping::kWide ? "hub" : "simple";
     ::setenv(kDiscoveryEnvVar, asked.c_str(), 1);
   }
   if (asked != "hub") {

@@ -14,22 +14,24 @@
 /// an arrival does not wake every agent. Clients ping it every 50 ms until
 /// it answers (450 ms, Fast DDS's default, doubled the agents' start CPU at
 /// 200 agents: the clients keep announcing until then).
-/// Which one a run takes ("auto", the default): the hub when the run has
-/// more participants on this host than the RTPS standard ports hold (the
-/// wide or vast mapping, port_mapping.h: steady:200, steady:500), simple
-/// discovery otherwise. Why, measured (atc_runtime_bench --discovery
-/// hub,simple; 2 vCPUs shared with other builds, so +-30% noise):
+/// Which one a run takes ("auto", the default): the hub in the wide port
+/// mapping (121-245 participants on this host, port_mapping.h: steady:200),
+/// simple discovery below it and in the vast mapping (steady:500). Why,
+/// measured (atc_runtime_bench --discovery hub,simple):
 ///  - up to 100 agents the hub is no faster (equal within the noise, at 10
 ///    up to 1.7x slower in some runs), and simple discovery lets a process
 ///    outside the run (atc_observer, atc_view attaching, a third-party DDS
 ///    tool with its defaults) find it: the tests and tools that do so run
 ///    case B's 30 aircraft on the standard ports;
-///  - with 200 and 500 agents the hub took less CPU in every pair (the
-///    simulator's 4.0 vs 5.6 s at 200; the run's 25 vs 29 s at 200, 229 vs
-///    275 s at 500), 26-36% fewer context switches per advisory, and no
-///    peer was dropped for its lease (simple: 10 at 500, which Fast DDS 2.9
-///    does not always re-match); its step time was equal at 200 in a quiet
-///    pair and longer in a loaded one (112 vs 79 ms; at 500 1.2 vs 0.6 s);
+///  - at 200 the hub takes less CPU (2026-12-21, AMD EPYC Zen 5, with the
+///    sweep writer's piggybacked heartbeats off and agents announcing to
+///    the simulator alone: 20.5 vs 31.3 s for the run, 15 vs 38 context
+///    switches per advisory, equal step time);
+///  - at 500 the hub starves on 2 cores: in three runs the agents dropped
+///    the supervisor's lease, left for want of a first sweep and were
+///    replaced hundreds of times, and the run did not finish; simple
+///    discovery finished with step p50 0.96 s and one forced hold (fixed
+///    since: the step outlasts the first-sweep timeout);
 ///  - a run past the standard ports is on ports a tool with default settings
 ///    does not use, so the hub costs no such visitor there.
 /// A process that is not the supervisor's child joins a hub run as one more

@@ -18,9 +18,10 @@
 //     self: the ratios of a change, before / after, in one table.
 //
 //   atc_runtime_bench [--rounds 3] [--scale 10,50,100,200,500] [--domain 40] [--keep-logs DIR]
-//                     [--steady-only] [--discovery hub,simple] [--save FILE] [--baseline FILE]
+//                     [--steady-only] [--discovery hub,simple] [--run-limit 600] [--save FILE] [--baseline FILE]
 
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -221,7 +222,9 @@ struct Distributed {
   AgentCpu agent_cpu;
   AgentMemory memory;  // sampled while the agents flew
   bool ok = false;
+  bool cut = false;  // stopped at the run limit (--run-limit)
 };
+
 
 struct TempDir {
   fs::path path;
@@ -256,10 +259,14 @@ Usage children_usage() {
           static_cast<double>(u.ru_nvcsw + u.ru_nivcsw)};
 }
 
-/// `env`: a shell prefix setting the run's environment ("" for none).
-Distributed run_distributed(const std::string& args, int domain, const fs::path& out, const std::string& env = "") {
+/// `env`: a shell prefix setting the run's environment ("" for none);
+/// `limit_s`: wall seconds before the run is stopped (SIGINT, as a user would).
+Distributed run_distributed(const std::string& args, int domain, const fs::path& out, double limit_s,
+                            const std::string& env = "") {
   fs::remove_all(out);
-  const std::string cmd = env + atc::build_executable("supervisor/supervisor") + " " + args + " --sims 1 --domain " + std::to_string(domain) +
+  // timeout(1) ends only the supervisor it started, which ends its own run.
+  const std::string cmd = env + "timeout -s INT -k 60 " + std::to_string(static_cast<long>(limit_s)) + " " +
+                          atc::build_executable("supervisor/supervisor") + " " + args + " --sims 1 --domain " + std::to_string(domain) +
                           " --sim-stats --quiet --out '" + out.string() + "' >'" + out.string() + ".log' 2>&1";
   const Usage before = children_usage();
   const auto t0 = Clock::now();
@@ -272,6 +279,7 @@ Distributed run_distributed(const std::string& args, int domain, const fs::path&
   d.cpu_s = after.cpu_s - before.cpu_s;
   d.context_switches = after.context_switches - before.context_switches;
   d.ok = rc == 0;
+  d.cut = WIFEXITED(rc) && WEXITSTATUS(rc) == 124;
   d.sim_stats = read_json(out / "logs" / "sim_0000_stats.json");
   d.agent_stats = read_json(out / "logs" / "sim_0000_agents_stats.json");
   d.agent_cpu = read_agent_cpu(out / "logs" / "sim_0000_agents.log");
@@ -489,7 +497,7 @@ void steady_table(const SteadyTable& t, Rows& rows, RunFn&& run) {
                   n, mode.c_str(), in_air, p50, p90, at_max_p50, per_agent, d.wall_s, d.cpu_s, switches, rss, d.memory.pss_mb, ms_per_adv,
                   start_ms, d.sim_stats.value("holds_forced", 0), d.sim_stats.value("peers_found_again", 0),
                   p50 / std::max(1e-9, first_p50), per_agent / std::max(1e-9, range.first), was.c_str(),
-                  d.ok ? "" : "  (FAILED)");
+                  d.ok ? "" : d.cut ? "  (DID NOT FINISH: stopped at the run limit)" : "  (FAILED)");
       rows.add("steady", {{"n", n}, {"discovery", mode}, {"in_air", in_air}, {"p50_ms", p50}, {"p90_ms", p90}, {"plateau_steps", plateau.steps}, {"at_max_p50_ms", at_max_p50},
                           {"per_agent_ms", per_agent}, {"wall_s", d.wall_s}, {"cpu_s", d.cpu_s},
                           {"switches_per_advisory", switches}, {"agent_rss_mb", rss},
@@ -528,6 +536,7 @@ int main(int argc, char** argv) {
   std::string save_path, baseline_path;
   std::vector<int>& scale = steady.scale;
   bool steady_only = false;
+  double run_limit_s = 600;  // steady:500 takes ~4 min; the hub there never finished
   std::string keep_logs;  // copy every run's results and logs here (empty: none)
   CLI::App app{"atc_runtime_bench: the distributed runtime against the in-process runner, side by side."};
   app.add_option("--rounds", rounds, "Interleaved rounds of the 30-aircraft runs (the median is shown)")
@@ -545,6 +554,8 @@ int main(int argc, char** argv) {
   app.add_option("--save", save_path, "Write this run's rows to this JSON file (a baseline for --baseline)");
   app.add_option("--baseline", baseline_path, "Print each row beside this earlier --save file's, with the ratio")
       ->check(CLI::ExistingFile);
+  app.add_option("--run-limit", run_limit_s, "Wall seconds a distributed run may take before it is stopped")
+      ->check(CLI::Range(10.0, 86400.0));
   app.add_flag("--steady-only", steady_only, "Only the step-time table (skip the 30-aircraft runs and floors)");
   std::string keystore_script = "deploy/security/make_keystore.sh";
   app.add_option("--keystore-script", keystore_script,
@@ -570,7 +581,7 @@ int main(int argc, char** argv) {
   };
   const auto run_steady = [&] {
     steady_table(steady, rows, [&](const std::string& args, const std::string& name, const std::string& env) {
-      const Distributed d = run_distributed(args, domain, tmp / name, env);
+      const Distributed d = run_distributed(args, domain, tmp / name, run_limit_s, env);
       stop_if_asked(stop, tmp_dir);
       keep(tmp / name);
       return d;
@@ -598,7 +609,8 @@ int main(int argc, char** argv) {
     for (int r = 0; r < rounds; ++r) {
       const std::uint64_t seed = 1000 + static_cast<std::uint64_t>(r);
       inproc.push_back(in_process_s(policy, seed));
-      last = run_distributed("--case B --policy " + policy + " --seed " + std::to_string(seed), domain, tmp / policy);
+      last = run_distributed("--case B --policy " + policy + " --seed " + std::to_string(seed), domain, tmp / policy,
+                             run_limit_s);
       stop_if_asked(stop, tmp_dir);
       keep(tmp / policy);
       if (!last.ok) std::fprintf(stderr, "distributed run failed, see %s.log\n", (tmp / policy).c_str());
@@ -654,7 +666,7 @@ int main(int argc, char** argv) {
     for (int r = 0; r < rounds; ++r) {
       const std::string run = std::string("dado_") + protection;
       last = run_distributed("--case B --policy da+do --seed " + std::to_string(1000 + r) + " --secure '" + ks.string() + "'",
-                             domain, tmp / run);
+                             domain, tmp / run, run_limit_s);
       stop_if_asked(stop, tmp_dir);
       keep(tmp / run);
       if (!last.ok) std::fprintf(stderr, "secure run failed, see %s.log\n", (tmp / run).c_str());

@@ -68,14 +68,16 @@ class PortsEnv {
   std::string old_;
 };
 
-TEST(Discovery, AutoTakesTheHubOnlyPastTheStandardPorts) {
+TEST(Discovery, AutoTakesTheHubOnlyInTheWideMapping) {
   for (const char* unset_or_auto : {static_cast<const char*>(nullptr), "auto"}) {
-    {
+    // case B's 30 aircraft: an outside tool must still find the run; steady:500:
+    // the hub starves there.
+    for (const char* simple : {"standard", "vast"}) {
       DiscoveryEnv env(unset_or_auto);
-      PortsEnv ports("standard");  // case B's 30 aircraft: an outside tool must still find the run
-      EXPECT_EQ(wire::choose_discovery(true), "simple");
+      PortsEnv ports(simple);
+      EXPECT_EQ(wire::choose_discovery(true), "simple") << simple;
     }
-    for (const char* past : {"wide", "vast"}) {
+    for (const char* past : {"wide"}) {
       DiscoveryEnv env(unset_or_auto);
       PortsEnv ports(past);
       const std::string v = wire::choose_discovery(true);
@@ -86,7 +88,7 @@ TEST(Discovery, AutoTakesTheHubOnlyPastTheStandardPorts) {
       EXPECT_NE(line.find(std::string("ATC_DDS_PORTS=") + past), std::string::npos) << line;
     }
     DiscoveryEnv env(unset_or_auto);
-    PortsEnv ports("vast");
+    PortsEnv ports("wide");
     EXPECT_EQ(wire::choose_discovery(false), "simple");  // a LAN or secure run
   }
   DiscoveryEnv forced("simple");
