@@ -13,7 +13,8 @@
 //  4. the step time with 10, 50, 100, 200 and 500 aircraft processes in the
 //     air at once (synthetic steady:N sector, plain policy), the cost per
 //     agent, the agents' RSS and PSS (sampled from /proc while they fly),
-//     under each --discovery mode side by side;
+//     under each --discovery mode side by side, and the same fan-out over
+//     UDP without DDS (atc_fanout_floor), the floor of its per-agent cost;
 //  5. with --baseline FILE (an earlier --save), every row beside its former
 //     self: the ratios of a change, before / after, in one table.
 //
@@ -516,6 +517,14 @@ void steady_table(const SteadyTable& t, Rows& rows, RunFn&& run) {
       std::printf("  at N = 200 over N = 10: %.2fx (target: within 2x)%s\n", x, x <= 2.0 ? ": met" : ": not met");
     }
   }
+  // The same lockstep fan-out without DDS: what the kernel alone costs per
+  // agent as the processes grow (atc_fanout_floor).
+  std::string counts;
+  for (int n : t.scale) counts += (counts.empty() ? "" : ",") + std::to_string(n);
+  std::printf("\nfloor: the same lockstep with N processes over UDP loopback and no DDS (atc_fanout_floor)\n");
+  std::fflush(stdout);
+  const std::string floor = atc::build_executable("supervisor/atc_fanout_floor") + " --agents " + counts;
+  if (std::system(floor.c_str()) != 0) std::printf("(atc_fanout_floor failed)\n");
   std::printf("(step p50, p90, in air: over the steps with at least 90%% of the run's most aircraft in the air (~30);\n"
               " @max p50 = over the few steps at the very most (the simulator's figure, with the last arrivals).\n"
               " ms per agent = step p50 / aircraft in the air; x first = p50 / the first discovery mode's p50 at that\n"
