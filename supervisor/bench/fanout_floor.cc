@@ -200,17 +200,24 @@ Result run(int n, int steps, int warmup, std::size_t bytes_per_aircraft, bool ha
         sent += len;
       }
     }
+    // Each child's first answer of this step counts, and only from its own
+    // socket: another local process cannot make a step look done.
+    std::vector<bool> answered_by(static_cast<std::size_t>(n), false);
     for (int answered = 0; answered < n;) {
       Reply r{};
+      udp::endpoint from;
       boost::system::error_code ec;
-      const std::size_t got = parent.receive(asio::buffer(&r, sizeof r), 0, ec);
+      const std::size_t got = parent.receive_from(asio::buffer(&r, sizeof r), from, 0, ec);
       if (ec) {
         std::fprintf(stderr, "atc_fanout_floor: N=%d step %d: %d of %d answered within %d s (%s)\n", n, step, answered,
                      n, kReplyTimeoutS, ec.message().c_str());
         failed = true;
         break;
       }
-      if (got == sizeof r && r.step == static_cast<std::uint32_t>(step)) ++answered;
+      if (got != sizeof r || r.step != static_cast<std::uint32_t>(step) || r.child >= static_cast<std::uint32_t>(n)) continue;
+      if (from != children_at[r.child] || answered_by[r.child]) continue;
+      answered_by[r.child] = true;
+      ++answered;
     }
     if (step >= warmup) step_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }

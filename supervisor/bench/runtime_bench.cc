@@ -265,8 +265,10 @@ Usage children_usage() {
 Distributed run_distributed(const std::string& args, int domain, const fs::path& out, double limit_s,
                             const std::string& env = "") {
   fs::remove_all(out);
-  // timeout(1) ends only the supervisor it started, which ends its own run.
-  const std::string cmd = env + "timeout -s INT -k 60 " + std::to_string(static_cast<long>(limit_s)) + " " +
+  // timeout(1) ends only the supervisor it started, which ends its own run;
+  // --foreground keeps it in this process group, so a Ctrl-C still reaches
+  // the supervisor (system() ignores it here).
+  const std::string cmd = env + "timeout --foreground -s INT -k 60 " + std::to_string(static_cast<long>(limit_s)) + " " +
                           atc::build_executable("supervisor/supervisor") + " " + args + " --sims 1 --domain " + std::to_string(domain) +
                           " --sim-stats --quiet --out '" + out.string() + "' >'" + out.string() + ".log' 2>&1";
   const Usage before = children_usage();
