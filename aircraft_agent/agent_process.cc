@@ -16,6 +16,7 @@
 #include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "doda/catalog/policy_options.h"
+#include "idl/wire/lockstep.h"
 #include "idl/wire/mapping.h"
 #include "idl/wire/node.h"
 
@@ -73,10 +74,11 @@ class Agent {
   }
 
   int run() {
+    const double gap_s = o_.sweep_gap_timeout_s > 0.0 ? o_.sweep_gap_timeout_s
+                                                     : wire::sweep_gap_timeout_s(wire::kDefaultStepTimeoutS, o_.first_sweep_timeout_s);
     log("started (pid " + std::to_string(::getpid()) + ", policy " + o_.policy.name + ", surveillance " +
-        describe(picture_.model()) + ")");
+        describe(picture_.model()) + fmt(", first-sweep timeout %g s, sweep-gap timeout %g s)", o_.first_sweep_timeout_s, gap_s));
     const auto start = Clock::now();
-    const double gap_s = o_.sweep_gap_timeout_s > 0.0 ? o_.sweep_gap_timeout_s : 60.0 + o_.first_sweep_timeout_s;
     SweepGap gap(start, seconds(o_.first_sweep_timeout_s), seconds(gap_s));
     while (!stop_.load()) {
       if (take_sweeps()) return finish("run ended", true);

@@ -61,7 +61,8 @@ RemoteParameters remote_simulator_parameters(const SupervisorOptions& o, int ind
 }
 
 RemoteParameters remote_agent_parameters(const SupervisorOptions& o, int index, std::uint64_t seed, std::uint32_t sim_pid,
-                                         double deadline_s, double first_sweep_timeout_s) {
+                                         double deadline_s, double first_sweep_timeout_s,
+                                         double sweep_gap_timeout_s) {
   RemoteParameters p;
   p.run = run_of(o, index, seed);
   msg::LaunchAgent& a = p.agent;
@@ -76,6 +77,7 @@ RemoteParameters remote_agent_parameters(const SupervisorOptions& o, int index, 
   a.doda_vote(o.policy.doda.vote == doda::VoteRule::kSoft ? msg::DODA_VOTE_SOFT : msg::DODA_VOTE_HARD);
   a.deadline_s(deadline_s);
   a.first_sweep_timeout_s(first_sweep_timeout_s);
+  a.sweep_gap_timeout_s(sweep_gap_timeout_s);
   a.write_trace(o.agent_traces);
   return p;
 }

@@ -20,8 +20,9 @@ RemoteParameters remote_simulator_parameters(const SupervisorOptions& o, int ind
                                              double step_timeout_s);
 /// The agent of that simulation; `sim_pid` its simulator, `deadline_s` its
 /// real-time deadline (0: lockstep), `first_sweep_timeout_s` how long it
-/// waits for its first sweep (as a local agent's --first-sweep-timeout).
+/// waits for its first sweep and `sweep_gap_timeout_s` for a newer one (as
+/// a local agent's --first-sweep-timeout and --sweep-gap-timeout).
 RemoteParameters remote_agent_parameters(const SupervisorOptions& o, int index, std::uint64_t seed, std::uint32_t sim_pid,
-                                         double deadline_s, double first_sweep_timeout_s);
+                                         double deadline_s, double first_sweep_timeout_s, double sweep_gap_timeout_s);
 
 }  // namespace atc

@@ -16,6 +16,7 @@
 #include "airspace_sim/util/format.h"
 #include "airspace_sim/util/log.h"
 #include "doda/catalog/policy_options.h"
+#include "idl/wire/lockstep.h"
 #include "supervisor/process/child_process.h"
 #include "supervisor/remote_launch.h"
 
@@ -212,7 +213,7 @@ double SimulationDriver::first_sweep_timeout_s() const {
 // while it still waits at all. At 60 s a steady:500 run (first-sweep
 // timeout 75 s) held such an aircraft for a step before its retry came.
 double SimulationDriver::step_timeout_s() const {
-  return o_.advisory_timeout_s > 0.0 ? o_.advisory_timeout_s : std::max(60.0, first_sweep_timeout_s() + 15.0);
+  return o_.advisory_timeout_s > 0.0 ? o_.advisory_timeout_s : std::max(wire::kDefaultStepTimeoutS, first_sweep_timeout_s() + 15.0);
 }
 
 void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t incarnation, bool retry_of_first) {
@@ -228,7 +229,8 @@ void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t 
   args.insert(args.end(), {"--first-sweep-timeout", fmt("%.17g", first_sweep_timeout_s)});
   // A healthy run sends a sweep at least every simulator step timeout; an
   // agent that waited that long plus the first-sweep timeout is cut off.
-  args.insert(args.end(), {"--sweep-gap-timeout", fmt("%.17g", step_timeout_s() + first_sweep_timeout_s)});
+  const double sweep_gap_timeout_s = wire::sweep_gap_timeout_s(step_timeout_s(), first_sweep_timeout_s);
+  args.insert(args.end(), {"--sweep-gap-timeout", fmt("%.17g", sweep_gap_timeout_s)});
   // DDS-Security: this agent's own identity, minted now; its --secure points at it (agent_minting.h).
   minter_.use_for_agent(args, {.aircraft = id, .run_id = s.run_id, .incarnation = incarnation});
   AgentSlot& slot = s.agents[id];
@@ -236,7 +238,7 @@ void SimulationDriver::launch_agent(Simulation& s, AircraftId id, std::uint32_t 
                                o_.hosts > 0 ? "" : "local", [&] {
                                  return remote_agent_parameters(o_, s.index, s.seed,
                                                                 static_cast<std::uint32_t>(s.sim->pid()), deadline_s,
-                                                                first_sweep_timeout_s);
+                                                                first_sweep_timeout_s, sweep_gap_timeout_s);
                                });
   slot.incarnation = incarnation;
   slot.retry_of_first = retry_of_first;

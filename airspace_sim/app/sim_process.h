@@ -17,6 +17,7 @@
 #include <string>
 
 #include "airspace_sim/cli/options.h"
+#include "idl/wire/lockstep.h"
 
 namespace atc {
 
@@ -29,7 +30,7 @@ struct SimOptions {
   std::string keystore;            // --secure: DDS-Security keystore (empty: plain DDS)
   bool realtime = false;
   double time_scale = 1.0;      // real time: simulated seconds per wall second
-  double advisory_timeout_s = 60.0;  // lockstep: hold an aircraft whose advisory has not come after this
+  double advisory_timeout_s = wire::kDefaultStepTimeoutS;  // lockstep: hold an aircraft whose advisory has not come after this
   bool use_roster = true;       // accept advisories only from the supervisor's listed agents
   std::uint32_t supervisor_pid = 0;  // accept the roster only from this process (0: any)
   double linger_s = 30.0;       // at the end, stay up this long at most for readers to acknowledge

@@ -200,6 +200,14 @@ Verdict agent_args(const msg::LaunchRequest& r, const LauncherConfig& c, std::ve
     }
     a.insert(a.end(), {"--first-sweep-timeout", text(g.first_sweep_timeout_s())});
   }
+  // A supervisor sends its simulator's step timeout (up to kMaxSeconds) plus the first-sweep timeout.
+  if (g.sweep_gap_timeout_s() != 0.0) {
+    if (!in_range(g.sweep_gap_timeout_s(), 0.0, kMaxSeconds + 3600.0, true)) {
+      return refuse(Refusal::kBadField, "sweep-gap timeout " + text(g.sweep_gap_timeout_s()) +
+                                            " s is not 0 (the agent's default) or in (0, 90000]");
+    }
+    a.insert(a.end(), {"--sweep-gap-timeout", text(g.sweep_gap_timeout_s())});
+  }
   if (g.write_trace()) {
     char name[96];
     std::snprintf(name, sizeof name, "_aircraft_%03u.%u.trace.csv", r.process_key(), r.incarnation());

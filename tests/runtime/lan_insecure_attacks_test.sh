@@ -47,6 +47,7 @@ for what in "model '/etc/shadow' is not a plain file name" \
             "policy '--exec=/bin/sh' is not a known policy" \
             "aircraft 4000000000 is more than" \
             "DODA p nan" \
+            "sweep-gap timeout -1 s is not 0" \
             "a SIGNAL of airspace_sim .*(not the requester's process" \
             "a RELEASE of airspace_sim .*(not the requester's process" \
             "(over the requester's quota"; do

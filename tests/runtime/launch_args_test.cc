@@ -93,10 +93,12 @@ TEST_F(LaunchArgs, AnAgentRunsWithTheLaunchersOwnBinaryProfileDomainKeystoreAndF
   r.agent().model("case_a_seed2.model");
   r.agent().write_trace(true);
   r.agent().first_sweep_timeout_s(75);  // a 500-aircraft run's (simulation_driver.cc)
+  r.agent().sweep_gap_timeout_s(165);
   LaunchCommand c;
   ASSERT_TRUE(build(r, &c).accepted()) << build(r).reason;
   EXPECT_EQ(c.argv.front(), "/usr/bin/aircraft_agent");
   EXPECT_TRUE(has(c.argv, "--first-sweep-timeout", "75"));
+  EXPECT_TRUE(has(c.argv, "--sweep-gap-timeout", "165"));
   EXPECT_TRUE(has(c.argv, "--aircraft-id", "3"));
   EXPECT_TRUE(has(c.argv, "--incarnation", "1"));
   EXPECT_TRUE(has(c.argv, "--sim-pid", "1234"));
@@ -201,6 +203,9 @@ TEST_F(LaunchArgs, AbsurdNumbersAndOutOfRangeEnumsAreRefused) {
   refused([](auto& r) { r.agent().first_sweep_timeout_s(-1); }, "first-sweep timeout");
   refused([](auto& r) { r.agent().first_sweep_timeout_s(std::nan("")); }, "first-sweep timeout");
   refused([](auto& r) { r.agent().first_sweep_timeout_s(1e9); }, "first-sweep timeout");
+  refused([](auto& r) { r.agent().sweep_gap_timeout_s(-1); }, "sweep-gap timeout");
+  refused([](auto& r) { r.agent().sweep_gap_timeout_s(std::nan("")); }, "sweep-gap timeout");
+  refused([](auto& r) { r.agent().sweep_gap_timeout_s(1e9); }, "sweep-gap timeout");
   refused([](auto& r) { r.agent().sim_pid(4294967295u); }, "no process id");
   refused([](auto& r) { r.process_key(kSimProcessKey); }, "aircraft id");
   refused([](auto& r) { r.incarnation(4000000); }, "incarnation");

@@ -106,6 +106,7 @@ class LauncherAttack {
     bad([](auto& r) { r.agent().policy("--exec=/bin/sh"); });
     bad([](auto& r) { r.run().aircraft(4000000000u); });
     bad([](auto& r) { r.agent().doda_p(std::nan("")); });
+    bad([](auto& r) { r.agent().sweep_gap_timeout_s(-1); });
     // (b) release and kill what the real supervisor runs there.
     for (const auto& [key, v] : victims_) {
       msg::LaunchRequest r = valid_start(v.first, key);
