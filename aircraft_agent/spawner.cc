@@ -36,6 +36,8 @@ constexpr const char* kSpawnerFdOption = "--spawner-fd";
 // page, all the kernel shows of a title anyway.
 constexpr std::size_t kTitleRoom = 4096;
 constexpr const char* kTitleRoomVar = "ATC_SPAWNER_TITLE_ROOM";
+constexpr const char* kBindNowVar = "LD_BIND_NOW";
+constexpr const char* kBoundBySpawner = "atc-spawner";  // its value when set here, so that it is unset for the agents
 
 /// Threads of this process (/proc/self/status), -1 if it cannot tell.
 int thread_count() {
@@ -257,9 +259,14 @@ bool is_spawner_command_line(int argc, char** argv) {
 
 int spawner_main(int argc, char** argv) {
   const ProcessTitle title(argc, argv);  // first: before anything keeps a pointer into the environment
-  if (title.capacity() < kTitleRoom && std::getenv(kTitleRoomVar) == nullptr) {
-    // Too little room for an agent's command line: once more with room.
+  // Once more, if too little room for an agent's command line or if
+  // symbols are bound lazily. With LD_BIND_NOW the dynamic linker binds
+  // every library's symbols here, once, and an agent forked from here
+  // binds none of its own: 1.7 ms of an agent's start CPU (17.5 -> 15.8 ms,
+  // case B, AMD EPYC Zen 5), spent on symbol lookups and page faults on GOT pages.
+  if (std::getenv(kTitleRoomVar) == nullptr && (title.capacity() < kTitleRoom || std::getenv(kBindNowVar) == nullptr)) {
     ::setenv(kTitleRoomVar, std::string(kTitleRoom, '.').c_str(), 1);
+    if (std::getenv(kBindNowVar) == nullptr) ::setenv(kBindNowVar, kBoundBySpawner, 1);
     // By its own path, not /proc/self/exe: the process name (comm) is the
     // file's name, and must stay aircraft_agent.
     std::error_code ec;
@@ -269,6 +276,7 @@ int spawner_main(int argc, char** argv) {
     return 1;
   }
   ::unsetenv(kTitleRoomVar);  // not for the agents
+  if (const char* v = std::getenv(kBindNowVar); v != nullptr && std::strcmp(v, kBoundBySpawner) == 0) ::unsetenv(kBindNowVar);
   int fd = -1;
   int domain = 0;
   ScenarioChoice scenario;

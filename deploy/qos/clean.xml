@@ -61,6 +61,12 @@
           <domainIDGain>250</domainIDGain>
           <participantIDGain>2</participantIDGain>
         </port>
+        <allocation>
+          <send_buffers>
+            <preallocated_number>1</preallocated_number>
+            <dynamic>true</dynamic>
+          </send_buffers>
+        </allocation>
         <defaultUnicastLocatorList>
           <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
         </defaultUnicastLocatorList>

@@ -46,6 +46,17 @@ PORTS = """        <port>
           <participantIDGain>2</participantIDGain>
         </port>"""
 
+# One send buffer made at the start; more only while threads send at once
+# (dynamic). Fast DDS's default makes 2 + one per receiving thread, each
+# twice the UDP message size and zero-filled: 512 KB and ~130 page faults
+# in every new agent, which sends datagrams of a few hundred bytes.
+SEND_BUFFERS = """        <allocation>
+          <send_buffers>
+            <preallocated_number>1</preallocated_number>
+            <dynamic>true</dynamic>
+          </send_buffers>
+        </allocation>"""
+
 # No mutation_tries: Fast DDS would move a participant whose ports are
 # taken to the next id's ports, and create it without any port (found by
 # no one) when the tries run out. The processes choose their ids instead
@@ -98,6 +109,7 @@ def participant(transport_id, whitelist_ip, peers_range, discovery, lists, comme
 {MUTATIONS}
         </builtin>
 {PORTS}
+{SEND_BUFFERS}
 {"        <defaultUnicastLocatorList>" + chr(10) + "          " + locator(whitelist_ip) + chr(10) + "        </defaultUnicastLocatorList>"}{properties}
       </rtps>
     </participant>"""
