@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
 """Agent start by exec vs by fork from the pre-loaded spawner, side by side.
 
-For each mode, rounds interleaved: one lockstep simulation of case B (30
-aircraft_agent processes) through the supervisor (--agent-start exec|fork).
+For each mode, rounds interleaved: two lockstep simulations of case B (30
+aircraft_agent processes each) through the supervisor (--agent-start
+exec|fork), one timed and one whose agents' memory is sampled.
 Printed per mode, medians over the rounds:
   - start CPU: the agents' own CPU clock from their start (exec, or fork) to
     their first decision, from their last log line (as atc_runtime_bench reads it);
   - peak RSS of the agents (rusage, logs/sim_0000_agents_stats.json);
   - RSS and PSS of the agents while they fly, from /proc/PID/smaps_rollup
-    (sampled every 0.2 s, each agent's last sample), and the spawner's.
+    (sampled every 0.2 s, each agent's last sample), and the spawner's, from
+    the second simulation.
 PSS splits each shared page among the processes that map it: the fork row's
 PSS is what an agent really adds.
 
@@ -68,7 +70,10 @@ def knows_agent_start(build):
     return "--agent-start" in text
 
 
-def run(build, mode, policy, seed, domain, out):
+def run(build, mode, policy, seed, domain, out, sample):
+    """One simulation. `sample`: read the agents' smaps while they fly (a
+    run of its own: on this project's 2-core PVM guest, reading an agent's
+    smaps_rollup while it starts added ~5 ms to its start CPU)."""
     shutil.rmtree(out, ignore_errors=True)
     cmd = [f"{build}/supervisor/supervisor", "--case", "B", "--policy", policy, "--sims", "1", "--seed", str(seed),
            "--domain", str(domain), "--sim-stats", "--quiet", "--out", out]
@@ -77,7 +82,7 @@ def run(build, mode, policy, seed, domain, out):
     agents, spawner = {}, []
     with open(out + ".log", "w") as log:
         p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
-        while p.poll() is None:
+        while sample and p.poll() is None:
             for pid, line in children_of(p.pid).items():
                 m = smaps(pid)
                 if m is None:
@@ -87,6 +92,7 @@ def run(build, mode, policy, seed, domain, out):
                 elif "--aircraft-id" in line:
                     agents[pid] = m
             time.sleep(0.2)
+        p.wait()
     if p.returncode != 0:
         sys.exit(f"agent_start_compare: {' '.join(cmd)} failed ({p.returncode}), see {out}.log")
     start = []
@@ -133,7 +139,11 @@ def main():
     try:
         for r in range(a.rounds):
             for name, (b, mode) in modes.items():
-                rows[name].append(run(b, mode, a.policy, 1000 + r, a.domain, f"{tmp}/{name}_{r}"))
+                timed = run(b, mode, a.policy, 1000 + r, a.domain, f"{tmp}/{name}_{r}", sample=False)
+                sampled = run(b, mode, a.policy, 1000 + r, a.domain, f"{tmp}/{name}_{r}m", sample=True)
+                for k in ("rss_mb", "pss_mb", "sampled", "spawner_pss_mb"):
+                    timed[k] = sampled[k]
+                rows[name].append(timed)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print(f"agent start, exec vs fork: case B, {a.policy}, 30 agents, lockstep, median of {a.rounds} interleaved rounds ({cpu})")
