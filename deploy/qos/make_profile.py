@@ -48,7 +48,7 @@ PORTS = """        <port>
 
 # One send buffer made at the start; more only while threads send at once
 # (dynamic). Fast DDS's default makes 2 + one per receiving thread, each
-# twice the UDP message size and zero-filled: 512 KB and ~130 page faults
+# twice the UDP message size and zero-filled: 512 KB and ~100 page faults
 # in every new agent, which sends datagrams of a few hundred bytes.
 SEND_BUFFERS = """        <allocation>
           <send_buffers>

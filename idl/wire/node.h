@@ -208,7 +208,7 @@ class Node final {
     dds::TypeSupport type(new typename TopicTraits<Msg>::PubSubType());
     // The IDL is compiled without type objects, so Fast DDS would only look
     // them up, and building its type-object registry for that cost a new
-    // agent ~0.5 ms of CPU and ~116 page faults. Endpoints match by type name.
+    // agent ~116 page faults. Endpoints match by type name.
     type->auto_fill_type_object(false);
     type->auto_fill_type_information(false);
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {

@@ -23,6 +23,8 @@ constexpr std::uint32_t kMaxAircraftId = 1000000;
 constexpr std::uint32_t kMaxIncarnation = 100000;
 constexpr std::uint32_t kMaxPid = 4194304;  // Linux's pid_max limit
 constexpr double kMaxSeconds = 86400.0;
+// A supervisor sends its simulator's step timeout (up to kMaxSeconds) plus the first-sweep timeout.
+constexpr double kMaxSweepGapS = kMaxSeconds + 3600.0;
 constexpr double kMaxTimeScale = 10000.0;
 
 std::string text(double v) {  // exact: the program reads back the supervisor's double
@@ -200,11 +202,10 @@ Verdict agent_args(const msg::LaunchRequest& r, const LauncherConfig& c, std::ve
     }
     a.insert(a.end(), {"--first-sweep-timeout", text(g.first_sweep_timeout_s())});
   }
-  // A supervisor sends its simulator's step timeout (up to kMaxSeconds) plus the first-sweep timeout.
   if (g.sweep_gap_timeout_s() != 0.0) {
-    if (!in_range(g.sweep_gap_timeout_s(), 0.0, kMaxSeconds + 3600.0, true)) {
+    if (!in_range(g.sweep_gap_timeout_s(), 0.0, kMaxSweepGapS, true)) {
       return refuse(Refusal::kBadField, "sweep-gap timeout " + text(g.sweep_gap_timeout_s()) +
-                                            " s is not 0 (the agent's default) or in (0, 90000]");
+                                            " s is not 0 (the agent's default) or in (0, " + text(kMaxSweepGapS) + "]");
     }
     a.insert(a.end(), {"--sweep-gap-timeout", text(g.sweep_gap_timeout_s())});
   }
