@@ -13,6 +13,7 @@
 #include "airspace_sim/util/stop_signal.h"
 #include "doda/catalog/policy_options.h"
 #include "idl/wire/dds_options.h"
+#include "idl/wire/node.h"
 #include "idl/wire/qos_profile.h"
 #include "supervisor/supervisor.h"
 #include "supervisor/view_child.h"
@@ -90,10 +91,11 @@ int main(int argc, char** argv) {
   if (!lan_warning.empty()) std::fprintf(stderr, "%s\n", lan_warning.c_str());
   o.qos = atc::wire::resolve_qos_profile(qos);
   std::atomic<bool>& stop = atc::stop_on_signals();  // SIGINT/SIGTERM: stop every child, write nothing, exit 130
+  int code = 1;
   try {
-    return atc::run_supervisor(o, stop);
+    code = atc::run_supervisor(o, stop);  // its participant and children are gone when it returns
   } catch (const std::exception& e) {
     atc::log_line("supervisor", std::string("error: ") + e.what());
-    return 1;
   }
+  atc::wire::exit_now(code);
 }

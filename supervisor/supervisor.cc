@@ -99,6 +99,7 @@ class Supervisor {
                      .name = "supervisor",
                      .participant_id = wire::kSupervisorParticipantId,
                      .on_peer_event = wire::log_peers_found_again("supervisor"),
+                     .answer_new_peers_after = wire::kAnswerNewPeersAfter,
                      .security = {o_.keystore, "supervisor"}});
     SupervisorEndpoints dds;
     dds.lifecycle = node.reader<msg::AircraftLifecycle>();

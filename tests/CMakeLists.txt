@@ -49,6 +49,7 @@ add_executable(atc_runtime_unit_tests
   runtime/launch_args_test.cc
   runtime/security_test.cc
   runtime/sweep_gap_test.cc
+  runtime/sweep_heartbeat_test.cc
   runtime/sweep_size_test.cc
   runtime/supervisor_parts_test.cc
   runtime/spawner_test.cc

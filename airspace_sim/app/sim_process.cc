@@ -40,8 +40,12 @@ class SimProcess {
         world_(sector_, o.seed),
         node_({.domain_id = o.domain, .qos_profile = o.qos, .name = "airspace_sim", .participant_id = wire::kSimParticipantId,
                .on_peer_event = wire::log_peers_found_again("airspace_sim"),
+               .answer_new_peers_after = wire::kAnswerNewPeersAfter,
                .security = {o.keystore, "airspace_sim"}}),
-        sweeps_(node_.writer<msg::RadarSweep>()),
+        sweeps_(node_.writer<msg::RadarSweep>([&](wire::dds::DataWriterQos& q) {
+          q.reliable_writer_qos().times.heartbeatPeriod =
+              eprosima::fastrtps::Duration_t(wire::sweep_heartbeat_period_s(sector_->scenario().traffic.total_aircraft));
+        })),
         states_(node_.writer<msg::AircraftState>()),
         clock_(node_.writer<msg::SimClock>()),
         lifecycle_(node_.writer<msg::AircraftLifecycle>()),
@@ -288,13 +292,24 @@ class SimProcess {
   /// samples within `timeout` (false also on a stop signal).
   bool acknowledged(std::initializer_list<wire::dds::DataWriter*> writers, std::chrono::seconds timeout) const {
     const auto until = Clock::now() + timeout;
-    const eprosima::fastrtps::Duration_t slice(0.05);
     while (Clock::now() < until && !stop_.load()) {
-      bool all = true;
-      for (auto* w : writers) all = w->wait_for_acknowledgments(slice) == ReturnCode_t::RETCODE_OK && all;
-      if (all) return true;
+      if (all_acknowledged(writers)) return true;
     }
     return false;
+  }
+
+  /// Whether every matched reader of `writers` has acknowledged all their
+  /// samples, each waited for a few milliseconds at most: a stop signal is
+  /// seen within one slice a writer (with 50 ms slices the supervisor's
+  /// SIGTERM took ~55 ms to end a lingering simulator, every simulation).
+  bool all_acknowledged(std::initializer_list<wire::dds::DataWriter*> writers) const {
+    const eprosima::fastrtps::Duration_t slice(0.005);
+    bool all = true;
+    for (auto* w : writers) {
+      if (stop_.load()) return false;
+      all = w->wait_for_acknowledgments(slice) == ReturnCode_t::RETCODE_OK && all;
+    }
+    return all;
   }
 
   /// Keeps the writers alive until every reader acknowledged the last
@@ -303,13 +318,8 @@ class SimProcess {
   /// until their lease expires and never acknowledge, hence the signal.
   void linger() {
     const auto until = Clock::now() + std::chrono::duration<double>(o_.linger_s);
-    const eprosima::fastrtps::Duration_t slice(0.05);
     while (Clock::now() < until && !stop_.load()) {
-      bool all = true;
-      for (auto* w : {lifecycle_.raw(), separation_.raw(), clock_.raw(), sweeps_.raw()}) {
-        all = w->wait_for_acknowledgments(slice) == ReturnCode_t::RETCODE_OK && all;
-      }
-      if (all) return;
+      if (all_acknowledged({lifecycle_.raw(), separation_.raw(), clock_.raw(), sweeps_.raw()})) return;
     }
   }
 

@@ -73,9 +73,9 @@
       </rtps>
     </participant>
 
-    <!-- Every writer heartbeats every 100 ms (Fast DDS default: 3 s): a lost
-         packet of a reliable topic is resent within a tenth of a second, which
-         lockstep needs under packet loss. -->
+    <!-- Every writer heartbeats every 100 ms (Fast DDS default: 3 s) unless
+         said otherwise below: a lost packet of a reliable topic is resent
+         within a tenth of a second, which lockstep needs under packet loss. -->
 
     <!-- atc/radar_sweep: a step's radar updates of every aircraft, one
          sample a step (sim -> agents); it is also the agents' clock (the
@@ -94,7 +94,11 @@
          transient-local history), N^2 datagrams a wave of arrivals: at 200
          agents, 29 heartbeats a step reached each agent. Without them a
          reader acknowledges on the periodic heartbeat (100 ms), which also
-         tells it of a lost sweep, as before. -->
+         tells it of a lost sweep, as before.
+         airspace_sim sets this writer's heartbeat period in code, from the
+         run's aircraft (wire::sweep_heartbeat_period_s, idl/wire/lockstep.h):
+         10 ms up to 30 aircraft, growing to 100 ms at 300; the 100 ms here
+         is what any other writer of the topic gets. -->
     <data_writer profile_name="radar_sweep_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
@@ -231,7 +235,12 @@
 
     <!-- atc/separation_event and atc/aircraft_lifecycle: what the supervisor
          logs and scores. Reliable, keep-all: no event may be lost. Lifecycle
-         is transient-local so a (re)started reader gets the events so far. -->
+         is transient-local so a (re)started reader gets the events so far.
+         Heartbeat every 10 ms: a simulation ends only when the supervisor has
+         acknowledged every event, and a reader acknowledges on a heartbeat;
+         at 100 ms that wait took ~95 ms of every simulation. A writer
+         heartbeats only while a sample is unacknowledged: about once an
+         event. -->
     <data_writer profile_name="separation_event_writer">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
@@ -240,7 +249,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="separation_event_reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -259,7 +268,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="aircraft_lifecycle_reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos>

@@ -86,7 +86,7 @@ Node::Node(const NodeOptions& options) : options_(options) {
   check_identity(options.security);  // a wrong file would fail creation without a word
   apply_security(options.security, qos);
   if (options.adjust_participant) options.adjust_participant(qos);
-  peer_log_ = std::make_unique<PeerLog>(options.on_peer_event);
+  peer_log_ = std::make_unique<PeerLog>(options.on_peer_event, options.answer_new_peers_after);
   // Creates the participant on `id`; false if another process bound its ports first.
   // Both ports are checked: two processes starting on one id at once can
   // each win one of them, and the one left with the metatraffic port alone
@@ -193,7 +193,9 @@ bool Waiter::wait(std::chrono::microseconds timeout) {
 
 void Waiter::wake() { guard_.set_trigger_value(true); }
 
-void exit_without_goodbye(int code) {
+void exit_without_goodbye(int code) { exit_now(code); }
+
+void exit_now(int code) {
   std::fflush(nullptr);
   std::_Exit(code);
 }

@@ -53,6 +53,9 @@ inline constexpr int kSupervisorParticipantId = 0;
 inline constexpr int kSimParticipantId = 1;
 inline constexpr int kFirstOtherParticipantId = 2;
 
+/// NodeOptions::answer_new_peers_after of the processes others join.
+inline constexpr std::chrono::microseconds kAnswerNewPeersAfter{2000};
+
 struct NodeOptions {
   int domain_id = 0;        // 0..kMaxDomainId
   std::string qos_profile;  // path of the XML profile file
@@ -73,6 +76,15 @@ struct NodeOptions {
   std::function<void(dds::DomainParticipantQos&)> adjust_participant = {};
   /// Told of peers dropped for their lease and found again (PeerLog).
   PeerLog::Sink on_peer_event = {};
+  /// Hold the answer to a newly discovered participant this long. Fast DDS
+  /// 2.9 sends a new participant's first announcement before it listens
+  /// (RTPSParticipantImpl::enable announces, then registers its receivers),
+  /// so a peer that answers at once can be answered into the void: the
+  /// newcomer then learns of it only from the peer's next announcement and
+  /// gets the peer's endpoints only when its discovery readers ask again,
+  /// 70 ms later. The processes others join (airspace_sim, the supervisor)
+  /// wait; a newcomer (an agent) does not.
+  std::chrono::microseconds answer_new_peers_after{0};
   /// DDS-Security (security.h): checked before the participant is made.
   SecurityConfig security = {};
 };
@@ -276,6 +288,12 @@ class Waiter final {
 /// that short-lived ones write. stdio is flushed; the kernel closes the
 /// sockets.
 [[noreturn]] void exit_without_goodbye(int code);
+
+/// Ends the process at once, stdio flushed, without static destructors: for
+/// a process whose participants are deleted by now. Fast DDS 2.9's
+/// DomainParticipantFactory destructor sleeps 100 ms at exit, which every
+/// supervisor run paid on top of its work.
+[[noreturn]] void exit_now(int code);
 
 /// The low 16 bits of the process id that Fast DDS 2.9 writes into bytes 4-5
 /// of a participant's GUID prefix (bytes 6-7 are random). Without

@@ -1,5 +1,7 @@
 #include "idl/wire/peer_log.h"
 
+#include <thread>
+
 #include "airspace_sim/util/log.h"
 #include "idl/wire/node.h"
 
@@ -12,6 +14,9 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
   const std::string peer = std::string(info.info.m_participantName.c_str()) + " (pid " +
                            std::to_string(guid_process_id16(info.info.m_guid)) + ")";
   if (info.status == Info::DISCOVERED_PARTICIPANT) {
+    // Fast DDS calls this before it answers the new participant (its DATA(p)
+    // and the first discovery heartbeats go out after it returns).
+    if (answer_delay_.count() > 0) std::this_thread::sleep_for(answer_delay_);
     for (const auto& p : info.info.identity_token_.properties()) {
       if (p.name() == "dds.cert.sn") {
         const std::lock_guard<std::mutex> lock(mutex_);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <functional>
 #include <mutex>
@@ -32,7 +33,10 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   /// Called on a Fast DDS thread with the event and the peer's "name (pid P)".
   using Sink = std::function<void(PeerEvent event, const std::string& peer)>;
-  explicit PeerLog(Sink sink) : sink_(std::move(sink)) {}
+  /// `answer_delay`: how long a newly discovered participant's discovery
+  /// is held before this participant answers it (Node::answer_new_peers_after).
+  explicit PeerLog(Sink sink, std::chrono::microseconds answer_delay = {})
+      : sink_(std::move(sink)), answer_delay_(answer_delay) {}
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
@@ -60,6 +64,7 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
 
  private:
   Sink sink_;
+  std::chrono::microseconds answer_delay_;
   std::atomic<long> dropped_{0};
   std::atomic<long> found_again_{0};
   std::atomic<long> unauthenticated_{0};

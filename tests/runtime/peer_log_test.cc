@@ -6,6 +6,7 @@
 #include <fastdds/rtps/builtin/data/ParticipantProxyData.h>
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,23 @@ TEST(PeerLog, APeerThatDropsAgainIsRememberedFromItsLastDrop) {
   }
   tell(log, "supervisor", 5, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
   EXPECT_EQ(log.found_again(), 2);
+}
+
+TEST(PeerLog, OnlyANewPeerWaitsForTheAnswerDelay) {
+  using Clock = std::chrono::steady_clock;
+  const std::chrono::microseconds delay{20000};
+  PeerLog log({}, delay);
+  const auto t0 = Clock::now();
+  tell(log, "aircraft_agent_5", 79, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  EXPECT_GE(Clock::now() - t0, delay);  // Fast DDS answers the new peer only after this returns
+  // A drop, or an update of a known peer, is not held (lease checks and
+  // discovery of everyone else run on the same threads).
+  const auto t1 = Clock::now();
+  for (int i = 0; i < 10; ++i) {
+    tell(log, "aircraft_agent_5", 79, ParticipantDiscoveryInfo::CHANGED_QOS_PARTICIPANT);
+    tell(log, "aircraft_agent_5", 79, ParticipantDiscoveryInfo::DROPPED_PARTICIPANT);
+  }
+  EXPECT_LT(Clock::now() - t1, 10 * delay);
 }
 
 }  // namespace

@@ -120,6 +120,15 @@ int run(const Options& o, std::atomic<bool>& stop) {
   wire::Node node({.domain_id = o.domain,
                    .qos_profile = qos,
                    .name = "atc_view",
+                   // A new airspace_sim announces itself to the supervisor
+                   // alone, so it finds an observer only when the observer
+                   // announces itself: at the profile's 1 s, a lockstep
+                   // simulation of case B (~0.5 s) could be over unseen.
+                   .adjust_participant =
+                       [](wire::dds::DomainParticipantQos& q) {
+                         q.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+                             eprosima::fastrtps::Duration_t(0.1);
+                       },
                    .security = {o.keystore, o.keystore.empty() ? std::string() : "atc_view"}});
   view::LiveFeed feed(node, events, sector, [&channel](const view::SceneFrame& f) { channel.publish(f); });
   view::ViewServer server(loop.io(), endpoint, files, channel, limits);
