@@ -97,7 +97,7 @@
          tells it of a lost sweep, as before.
          airspace_sim sets this writer's heartbeat period in code, from the
          run's aircraft (wire::sweep_heartbeat_period_s, idl/wire/lockstep.h):
-         10 ms up to 30 aircraft, growing to 100 ms at 300; the 100 ms here
+         10 ms up to 50 aircraft, growing to 100 ms at 200; the 100 ms here
          is what any other writer of the topic gets. -->
     <data_writer profile_name="radar_sweep_writer">
       <topic>

@@ -20,8 +20,8 @@ constexpr double sweep_gap_timeout_s(double step_timeout_s, double first_sweep_t
 }
 
 /// airspace_sim's radar-sweep writer heartbeats this often in a run of
-/// `aircraft` aircraft: 10 ms up to 30, then 1/3 ms an aircraft, 100 ms
-/// from 300 on.
+/// `aircraft` aircraft: 10 ms up to 50, then 0.6 ms more an aircraft, the
+/// profile's 100 ms from 200 on.
 ///
 /// Why short: a new agent's reader asks for the writer's history on the
 /// heartbeat that follows its match, and in lockstep the simulator writes
@@ -32,11 +32,11 @@ constexpr double sweep_gap_timeout_s(double step_timeout_s, double first_sweep_t
 /// where the history now begins. At 100 ms that held most new agents of a
 /// case-B run for 45-115 ms and their aircraft's first step with them.
 /// Why growing: every heartbeat goes to every reader and each answers, and
-/// a step takes longer with more agents, so a period growing with them
-/// keeps the heartbeats a step near one per reader (at 200 agents a step
-/// takes ~50 ms).
+/// a step takes longer with more agents (~1 ms with case B's 10-15 in the
+/// air, ~40 ms with 200), so the heartbeats a step would grow as N^2. At 200
+/// agents 67 ms made steady:200's step ~15% slower than 100 ms.
 constexpr double sweep_heartbeat_period_s(int aircraft) {
-  return std::clamp(aircraft / 3000.0, 0.010, 0.100);
+  return std::clamp(0.010 + (aircraft - 50) * 0.0006, 0.010, 0.100);
 }
 
 }  // namespace atc::wire

@@ -8,13 +8,13 @@
 namespace atc::wire {
 namespace {
 
-TEST(SweepHeartbeat, TenMillisecondsUpToThirtyAircraft) {
-  for (int n : {1, 10, 30}) EXPECT_DOUBLE_EQ(sweep_heartbeat_period_s(n), 0.010) << n << " aircraft";
+TEST(SweepHeartbeat, TenMillisecondsUpToFiftyAircraft) {
+  for (int n : {1, 10, 30, 50}) EXPECT_DOUBLE_EQ(sweep_heartbeat_period_s(n), 0.010) << n << " aircraft";
 }
 
 TEST(SweepHeartbeat, GrowsWithTheAircraftToTheProfilesHundredMilliseconds) {
-  EXPECT_NEAR(sweep_heartbeat_period_s(200), 0.2 / 3.0, 1e-12);
-  for (int n : {300, 500, 10000}) EXPECT_DOUBLE_EQ(sweep_heartbeat_period_s(n), 0.100) << n << " aircraft";
+  EXPECT_NEAR(sweep_heartbeat_period_s(100), 0.040, 1e-12);
+  for (int n : {200, 300, 500, 10000}) EXPECT_DOUBLE_EQ(sweep_heartbeat_period_s(n), 0.100) << n << " aircraft";
   double last = 0.0;
   for (int n = 0; n <= 400; n += 10) {
     EXPECT_GE(sweep_heartbeat_period_s(n), last) << n << " aircraft";
