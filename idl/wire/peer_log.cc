@@ -1,5 +1,6 @@
 #include "idl/wire/peer_log.h"
 
+#include <algorithm>
 #include <thread>
 
 #include "airspace_sim/util/log.h"
@@ -16,7 +17,10 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
   if (info.status == Info::DISCOVERED_PARTICIPANT) {
     // Fast DDS calls this before it answers the new participant (its DATA(p)
     // and the first discovery heartbeats go out after it returns).
-    if (answer_delay_.count() > 0) std::this_thread::sleep_for(answer_delay_);
+    if (answer_delay_.count() > 0 && take_hold()) {
+      ++answers_held_;
+      std::this_thread::sleep_for(answer_delay_);
+    }
     for (const auto& p : info.info.identity_token_.properties()) {
       if (p.name() == "dds.cert.sn") {
         const std::lock_guard<std::mutex> lock(mutex_);
@@ -52,6 +56,16 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
       if (sink_) sink_(PeerEvent::kFoundAgain, peer);
     }
   }
+}
+
+bool PeerLog::take_hold() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  hold_budget_ = std::min<std::chrono::duration<double, std::micro>>(kHoldBurst, hold_budget_ + kHoldShare * (now - hold_refilled_));
+  hold_refilled_ = now;
+  if (hold_budget_ < answer_delay_) return false;
+  hold_budget_ -= answer_delay_;
+  return true;
 }
 
 void PeerLog::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* /*participant*/,

@@ -35,8 +35,15 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   using Sink = std::function<void(PeerEvent event, const std::string& peer)>;
   /// `answer_delay`: how long a newly discovered participant's discovery
   /// is held before this participant answers it (Node::answer_new_peers_after).
+  /// The holds are bounded: at most kHoldBurst in a row, refilled at
+  /// kHoldShare of the time, so announcements from anyone (a forged one
+  /// costs the sender a datagram) cannot keep Fast DDS's discovery thread
+  /// asleep; past the bound new participants are answered at once.
   explicit PeerLog(Sink sink, std::chrono::microseconds answer_delay = {})
-      : sink_(std::move(sink)), answer_delay_(answer_delay) {}
+      : sink_(std::move(sink)), answer_delay_(answer_delay), hold_budget_(kHoldBurst) {}
+
+  static constexpr std::chrono::microseconds kHoldBurst{100000};  // 50 holds of 2 ms: a wave of agents started ahead at 500
+  static constexpr double kHoldShare = 0.1;                       // then at most 10% of the thread's time
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
@@ -59,12 +66,20 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   /// it is not (or no longer) known.
   std::optional<std::vector<std::string>> writer_partitions(const eprosima::fastrtps::rtps::GUID_t& writer) const;
 
+  /// New participants whose answer was held (answer_delay).
+  long answers_held() const { return answers_held_.load(); }
   long dropped() const { return dropped_.load(); }
   long found_again() const { return found_again_.load(); }
 
  private:
   Sink sink_;
+  /// Whether this new participant's answer may be held (the bound above).
+  bool take_hold();
+
   std::chrono::microseconds answer_delay_;
+  std::chrono::duration<double, std::micro> hold_budget_;      // guarded by mutex_
+  std::chrono::steady_clock::time_point hold_refilled_ = std::chrono::steady_clock::now();  // guarded by mutex_
+  std::atomic<long> answers_held_{0};
   std::atomic<long> dropped_{0};
   std::atomic<long> found_again_{0};
   std::atomic<long> unauthenticated_{0};

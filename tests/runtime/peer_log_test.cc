@@ -94,5 +94,23 @@ TEST(PeerLog, OnlyANewPeerWaitsForTheAnswerDelay) {
   EXPECT_LT(Clock::now() - t1, 10 * delay);
 }
 
+TEST(PeerLog, AFloodOfNewPeersIsNotHeldWithoutBound) {
+  // 200 participants announced at once (as a forged flood would): the
+  // holds stop at the burst, the rest are answered at once.
+  using Clock = std::chrono::steady_clock;
+  const std::chrono::microseconds delay{2000};
+  PeerLog log({}, delay);
+  const auto t0 = Clock::now();
+  for (int i = 0; i < 200; ++i) {
+    tell(log, "rogue_" + std::to_string(i), static_cast<std::uint16_t>(i), ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  }
+  const long burst = PeerLog::kHoldBurst / delay;  // 50
+  EXPECT_GE(log.answers_held(), burst);
+  // The refill over the flood's own duration adds a few holds at most.
+  const double refilled = PeerLog::kHoldShare * std::chrono::duration<double, std::micro>(Clock::now() - t0) / delay;
+  EXPECT_LE(log.answers_held(), burst + static_cast<long>(refilled) + 1);
+  EXPECT_LT(log.answers_held(), 200);
+}
+
 }  // namespace
 }  // namespace atc::wire
