@@ -221,6 +221,10 @@ int main(int argc, char** argv) {
       prefix.value[4] = static_cast<eprosima::fastrtps::rtps::octet>(guid_pid & 0xFF);
       prefix.value[5] = static_cast<eprosima::fastrtps::rtps::octet>(guid_pid >> 8);
     }
+    // A new simulator announces itself to the supervisor alone: it meets
+    // the attacker at the attacker's next announcement. At the profile's
+    // 1 s a secure case-B run (~2 s) is often half over by then.
+    q.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(0.1);
     if (profile_peers) return;
     const auto& port = q.wire_protocol().port;
     auto& peers = q.wire_protocol().builtin.initialPeersList;
