@@ -43,6 +43,7 @@ add_library(atc_wire STATIC
   wire/mapping.cc
   wire/node.cc
   wire/peer_log.cc
+  wire/port_claim.cc
   wire/port_mapping.cc
   wire/qos_profile.cc
   wire/sample_checks.cc

@@ -118,7 +118,14 @@ Node::Node(const NodeOptions& options) : options_(options) {
     const int others = participants_per_host(ports_mapping) - kFirstOtherParticipantId;
     for (int k = 0; k < others; ++k) {
       const int id = kFirstOtherParticipantId + static_cast<int>((options.id_search_start + static_cast<std::uint32_t>(k)) % static_cast<std::uint32_t>(others));
-      if (ports_free(unicast_ports(wire.port, options.domain_id, id)) && create(id)) break;  // made, or failed otherwise
+      const auto ports = unicast_ports(wire.port, options.domain_id, id);
+      // Claimed first (port_claim.h), so no other process of the project
+      // creates a participant on this id while this one does.
+      auto claim = PortClaim::try_claim(ports);
+      if (!claim || !ports_free(ports)) continue;
+      port_claim_ = std::move(claim);
+      if (create(id)) break;  // made, or failed otherwise
+      port_claim_.reset();
     }
   }
   if (participant_ == nullptr) {

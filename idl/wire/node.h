@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "idl/wire/peer_log.h"
+#include "idl/wire/port_claim.h"
 #include "idl/wire/qos_profile.h"
 #include "idl/wire/security.h"
 #include "idl/wire/topics.h"
@@ -238,6 +239,7 @@ class Node final {
 
   NodeOptions options_;
   std::unique_ptr<PeerLog> peer_log_;  // outlives the participant
+  std::optional<PortClaim> port_claim_;  // a free id's ports, held while the participant lives (port_claim.h)
   dds::DomainParticipant* participant_ = nullptr;
   std::map<std::vector<std::string>, dds::Publisher*> publishers_;
   std::map<std::vector<std::string>, dds::Subscriber*> subscribers_;

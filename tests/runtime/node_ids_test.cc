@@ -6,12 +6,16 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <signal.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <string>
+#include <vector>
 
 #include "idl/wire/node.h"
+#include "idl/wire/port_claim.h"
 #include "idl/wire/port_mapping.h"
 
 namespace atc {
@@ -93,6 +97,72 @@ TEST(NodeIds, TheSearchForAFreeIdStartsAtTheHintAndWrapsAroundInsideTheDomain) {
   wire::Node aircraft_117({.domain_id = kDomain, .qos_profile = clean_profile(), .name = "aircraft 117", .id_search_start = 117});
   EXPECT_FALSE(holds_port(kDomain, per_host));
   EXPECT_TRUE(holds_port(kDomain, 2));
+}
+
+/// A child process that claims `ports` (port_claim.h) and waits to be
+/// killed; its pid once the claim is taken, or -1.
+pid_t child_claiming(std::vector<std::uint16_t> ports) {
+  int ready[2];
+  if (::pipe(ready) != 0) return -1;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(ready[0]);
+    auto claim = wire::PortClaim::try_claim(ports);
+    const char ok = claim ? 1 : 0;
+    (void)!::write(ready[1], &ok, 1);
+    for (;;) ::pause();
+  }
+  ::close(ready[1]);
+  char ok = 0;
+  const bool told = ::read(ready[0], &ok, 1) == 1;
+  ::close(ready[0]);
+  if (pid > 0 && !(told && ok == 1)) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    return -1;
+  }
+  return pid;
+}
+
+void kill_and_reap(pid_t pid) {
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+}
+
+TEST(PortClaim, IsExclusiveAllOrNoneAndEndsWithItsHolder) {
+  const std::vector<std::uint16_t> pair{31000, 31001};
+  auto first = wire::PortClaim::try_claim(pair);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_FALSE(wire::PortClaim::try_claim(std::vector<std::uint16_t>{31001}).has_value());
+  // All or none: 31002 stays free when 31001 cannot be had.
+  EXPECT_FALSE(wire::PortClaim::try_claim(std::vector<std::uint16_t>{31002, 31001}).has_value());
+  EXPECT_TRUE(wire::PortClaim::try_claim(std::vector<std::uint16_t>{31002}).has_value());
+  first.reset();
+  EXPECT_TRUE(wire::PortClaim::try_claim(pair).has_value());
+  // Another process's claim, released by the kernel when SIGKILL ends it.
+  const pid_t holder = child_claiming(pair);
+  ASSERT_GT(holder, 0);
+  EXPECT_FALSE(wire::PortClaim::try_claim(pair).has_value());
+  kill_and_reap(holder);
+  EXPECT_TRUE(wire::PortClaim::try_claim(pair).has_value());
+}
+
+TEST(NodeIds, AnIdAnotherProcessIsCreatingAParticipantOnIsSkipped) {
+  // Its UDP ports are still free: only the claim says another process is
+  // on its way to them (the race of port_claim.h).
+  constexpr int kDomain = 97;
+  const std::uint16_t port = metatraffic_port(kDomain, 10);
+  const pid_t other = child_claiming({port, static_cast<std::uint16_t>(port + 1)});
+  ASSERT_GT(other, 0);
+  {
+    wire::Node aircraft_8({.domain_id = kDomain, .qos_profile = clean_profile(), .name = "aircraft 8", .id_search_start = 8});
+    EXPECT_FALSE(holds_port(kDomain, 10));
+    EXPECT_TRUE(holds_port(kDomain, 11));
+    // While it lives its own id is claimed too.
+    EXPECT_FALSE(wire::PortClaim::try_claim(std::vector<std::uint16_t>{static_cast<std::uint16_t>(port + 2)}).has_value());
+  }
+  EXPECT_TRUE(wire::PortClaim::try_claim(std::vector<std::uint16_t>{static_cast<std::uint16_t>(port + 2)}).has_value());
+  kill_and_reap(other);
 }
 
 }  // namespace

@@ -35,10 +35,11 @@ done
 [ ! -e "$TMP/plain_secure/identities" ] && [ -z "$(find "$TMP/plain_secure" -name key.pem)" ] \
   && ok "the run's minted identities and keys are gone" || fail "left: $(find "$TMP/plain_secure" -name key.pem -o -name identities | head -3)"
 
-# Under attack. The attackers start first: with them, Fast DDS 2.9 now and
-# then misses one agent's handshake with the simulator (about 1 run in 3;
-# the agent leaves after 30 s for a replacement and its aircraft holds
-# meanwhile), so the result equals the plain one unless that happened.
+# Under attack. The attackers start first and hold participant ids 2 and 3,
+# which shifts the agents' ids onto one another's: before the port claims
+# (idl/wire/port_claim.h) two agents then raced for one id about 1 run in
+# 3, and the one that kept it never completed a handshake (30 s for a
+# replacement). Now no agent may be replaced, and the result is the plain one.
 "$ROGUE" --domain $DOMAIN --seconds 20 --guid-pid $(($$ & 0xFFFF)) >"$TMP/rogue_nocert.out" 2>&1 &
 R1=$!
 STARTED_PIDS+=("$R1")
@@ -58,16 +59,12 @@ wait "$SUP"; code=$?
 wait "$R1" "$R2"  # they end by themselves after 20 s, printing what they sent and heard
 [ "$code" -eq 0 ] && ok "secure supervisor finished under attack" || { fail "supervisor exit $code"; tail "$TMP/sup.out"; }
 
-if grep -q "agent processes started: 30 (replacements: 0)" "$TMP/sup.out"; then
-  for f in simulations.csv aircraft.csv separation_violations.log; do
-    if diff <(body "$TMP/secure/$f") <(body "$TMP/inproc/$f") >"$TMP/diff"; then ok "under attack: $f equals the plain result"
-    else fail "under attack: $f differs:"; head "$TMP/diff"; fi
-  done
-else
-  ok "under attack: $(grep -c 'leaving for a replacement' "$TMP/secure/logs/sim_0000_agents.log") agent(s) missed the handshake and were replaced; result not compared"
-  grep "leaving for a replacement" "$TMP/secure/logs/sim_0000_agents.log" | grep -qv "matched with 0 writers" \
-    && fail "an agent left for another reason: $(grep 'leaving' "$TMP/secure/logs/sim_0000_agents.log" | head -2)"
-fi
+grep -q "agent processes started: 30 (replacements: 0)" "$TMP/sup.out" && ok "under attack: no agent was replaced" \
+  || fail "under attack: $(grep -o 'agent processes started: .*' "$TMP/sup.out"): $(grep 'leaving' "$TMP/secure/logs/sim_0000_agents.log" | head -2)"
+for f in simulations.csv aircraft.csv separation_violations.log; do
+  if diff <(body "$TMP/secure/$f") <(body "$TMP/inproc/$f") >"$TMP/diff"; then ok "under attack: $f equals the plain result"
+  else fail "under attack: $f differs:"; head "$TMP/diff"; fi
+done
 
 grep -q "rogue: .* 0 heard" "$TMP/rogue_nocert.out" && ok "no certificate: heard nothing ($(tail -1 "$TMP/rogue_nocert.out"))" \
   || fail "no-certificate rogue: $(tail -3 "$TMP/rogue_nocert.out")"
@@ -90,9 +87,8 @@ rejected=$(grep -o 'samples rejected (malformed, stale, foreign): [0-9]*' "$TMP/
   && ok "no forged sweep reached any agent" || fail "an agent saw a foreign sweep"
 # A forged RUN_ABORTED would end agents mid-run: their aircraft would then hold.
 holds=$(grep -o "holds forced [0-9]*" "$TMP/secure/logs/sim_0000.log" | grep -o "[0-9]*$")
-replaced=$(grep -c "leaving for a replacement" "$TMP/secure/logs/sim_0000_agents.log")
-[ "${holds:-1}" -eq 0 ] || [ "$replaced" -gt 0 ] && ok "no agent left for a forged end of run (holds forced: ${holds:-?})" \
-  || fail "aircraft held without a replacement: an agent ended early"
+[ "${holds:-1}" -eq 0 ] && ok "no agent left for a forged end of run (holds forced: 0)" \
+  || fail "aircraft held (holds forced: ${holds:-?}): an agent ended early"
 
 # Killed while agents start. Waits until 4 agents have identities.
 killed_run() {  # signal out
