@@ -49,7 +49,9 @@ inline constexpr int kParticipantsPerDomain = 620;
 /// Participant ids. The one-host profile announces only to the ports of ids
 /// 0 and 1 (deploy/qos): the two processes every other one talks to. Any
 /// other process takes a free id from kFirstOtherParticipantId up
-/// (NodeOptions::id_search_start), so agents never announce to one another.
+/// (NodeOptions::id_search_start), so agents never announce to one another;
+/// "free" means its ports are unbound and unclaimed (port_claim.h: two of
+/// this project's processes never create a participant on one id at once).
 inline constexpr int kSupervisorParticipantId = 0;
 inline constexpr int kSimParticipantId = 1;
 inline constexpr int kFirstOtherParticipantId = 2;
