@@ -352,6 +352,9 @@ class SimProcess {
     j["deadline_misses"] = missed.total_count;
     j["peers_dropped"] = node_.peers_dropped();
     j["peers_found_again"] = node_.peers_found_again();
+    j["peers_discovered"] = node_.peers_discovered();
+    j["answers_held"] = node_.answers_held();
+    j["lifetime_s"] = std::chrono::duration<double>(Clock::now() - created_).count();
     // Every step, for plots of step time against traffic: aircraft in the
     // air and wall time, step 0 first (rounded to the microsecond).
     std::vector<long long> wall_us(step_wall_us_.size());
@@ -364,6 +367,7 @@ class SimProcess {
   const std::atomic<bool>& stop_;
   std::shared_ptr<const Sector> sector_;
   World world_;
+  Clock::time_point created_ = Clock::now();  // before the participant: its holds' budget counts from here
   wire::Node node_;
   wire::Writer<msg::RadarSweep> sweeps_;       // to the agents
   wire::Writer<msg::AircraftState> states_;    // the same reports by aircraft, to observers

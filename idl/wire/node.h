@@ -195,6 +195,10 @@ class Node final {
   /// Peers dropped and found again so far.
   long peers_dropped() const { return peer_log_->dropped(); }
   long peers_found_again() const { return peer_log_->found_again(); }
+  /// New participants discovered so far, and those whose answer was held
+  /// (NodeOptions::answer_new_peers_after; bounded, peer_log.h).
+  long peers_discovered() const { return peer_log_->discovered(); }
+  long answers_held() const { return peer_log_->answers_held(); }
   /// Whether a sample's writer belongs to process `pid` (0: any), as far as
   /// this node can tell. With DDS-Security a GUID prefix is derived from the
   /// certificate and holds no pid; access control has checked the writer's

@@ -15,6 +15,7 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
   const std::string peer = std::string(info.info.m_participantName.c_str()) + " (pid " +
                            std::to_string(guid_process_id16(info.info.m_guid)) + ")";
   if (info.status == Info::DISCOVERED_PARTICIPANT) {
+    ++discovered_;
     // Fast DDS calls this before it answers the new participant (its DATA(p)
     // and the first discovery heartbeats go out after it returns).
     if (answer_delay_.count() > 0 && take_hold()) {

@@ -66,8 +66,11 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   /// it is not (or no longer) known.
   std::optional<std::vector<std::string>> writer_partitions(const eprosima::fastrtps::rtps::GUID_t& writer) const;
 
-  /// New participants whose answer was held (answer_delay).
+  /// New participants whose answer was held (answer_delay), of all new
+  /// participants discovered (authenticated or not: Fast DDS reports one
+  /// before its handshake).
   long answers_held() const { return answers_held_.load(); }
+  long discovered() const { return discovered_.load(); }
   long dropped() const { return dropped_.load(); }
   long found_again() const { return found_again_.load(); }
 
@@ -80,6 +83,7 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   std::chrono::duration<double, std::micro> hold_budget_;      // guarded by mutex_
   std::chrono::steady_clock::time_point hold_refilled_ = std::chrono::steady_clock::now();  // guarded by mutex_
   std::atomic<long> answers_held_{0};
+  std::atomic<long> discovered_{0};
   std::atomic<long> dropped_{0};
   std::atomic<long> found_again_{0};
   std::atomic<long> unauthenticated_{0};

@@ -14,6 +14,8 @@
 #  - the same identity posing as a launcher (a host announce for a host
 #    that does not exist) and as a supervisor (launch requests to start a
 #    simulator and to signal an agent): access control refuses both writers.
+# Then a run under a flood of forged participant announcements: the result
+# is the plain one, and the simulator's answer hold stays within its bound.
 # Last, two runs killed while agents start, by SIGTERM and by SIGKILL: the
 # first removes every minted identity; after the second only the key of an
 # agent that was being started can be left (an agent deletes its key once
@@ -89,6 +91,32 @@ rejected=$(grep -o 'samples rejected (malformed, stale, foreign): [0-9]*' "$TMP/
 holds=$(grep -o "holds forced [0-9]*" "$TMP/secure/logs/sim_0000.log" | grep -o "[0-9]*$")
 [ "${holds:-1}" -eq 0 ] && ok "no agent left for a forged end of run (holds forced: 0)" \
   || fail "aircraft held (holds forced: ${holds:-?}): an agent ended early"
+
+# A flood of forged participant announcements (one datagram each, no
+# identity) at the simulator's and the supervisor's discovery ports during
+# a secure run: each is a new participant to Fast DDS before any handshake,
+# and the 2 ms answer hold (idl/wire/peer_log.h) must stay within its bound
+# (50, then 10% of the time) instead of sleeping 2 ms for every one.
+"$SUPERVISOR" --case B --policy da+do --sims 1 --seed 3 --domain $DOMAIN --secure "$KS" --sim-stats --out "$TMP/flood" --quiet \
+  >"$TMP/flood.out" 2>&1 &
+SUP=$!
+STARTED_PIDS+=("$SUP")
+sleep 0.3
+python3 "$(dirname "$0")/spdp_flood.py" --port $((7400 + 250 * DOMAIN + 12)) --port $((7400 + 250 * DOMAIN + 10)) \
+  --count 3000 --seconds 2 >"$TMP/flood_sent.out" 2>&1 || fail "spdp_flood: $(tail -2 "$TMP/flood_sent.out")"
+wait "$SUP" && ok "supervisor finished under the flood ($(cat "$TMP/flood_sent.out"))" || fail "supervisor under the flood: exit $?"
+for f in simulations.csv aircraft.csv separation_violations.log; do
+  diff <(body "$TMP/flood/$f") <(body "$TMP/inproc/$f") >"$TMP/diff" && ok "under the flood: $f equals the plain result" \
+    || { fail "under the flood: $f differs:"; head "$TMP/diff"; }
+done
+read -r seen held life < <(python3 -c "
+import json; j = json.load(open('$TMP/flood/logs/sim_0000_stats.json'))
+print(j['peers_discovered'], j['answers_held'], j['lifetime_s'])")
+bound=$(python3 -c "print(int(50 + 0.1 * $life / 0.002) + 1)")
+[ "${seen:-0}" -ge 1000 ] && ok "the simulator saw $seen new participants (the flood reached it)" \
+  || fail "the flood did not reach the simulator: ${seen:-?} new participants"
+[ -n "$held" ] && [ "$held" -le "$bound" ] && ok "it held its answer to $held of them (bound $bound over its ${life} s)" \
+  || fail "answers held: ${held:-?} (bound $bound)"
 
 # Killed while agents start. Waits until 4 agents have identities.
 killed_run() {  # signal out
