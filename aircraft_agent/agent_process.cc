@@ -111,7 +111,8 @@ class Agent {
         log("no radar sweep from the simulator within " + std::to_string(o_.first_sweep_timeout_s) +
             " s (the sweep reader is matched with " + std::to_string(matched.current_count) + " writers; samples lost " +
             std::to_string(lost.total_count) + ", rejected " + std::to_string(rejected.total_count) +
-            "; sweeps from other processes dropped " + std::to_string(foreign_) + "); leaving for a replacement");
+            "; sweeps from other processes dropped " + std::to_string(foreign_) + "; the simulator's participant: " +
+            simulator_state() + "); leaving for a replacement");
         return kAgentExitNoSweep;
       }
       if (decisions_ == 0 && Clock::now() - start > std::chrono::duration<double>(o_.start_timeout_s)) {
@@ -170,6 +171,12 @@ class Agent {
   }
 
   bool from_simulator(const eprosima::fastrtps::rtps::GUID_t& writer) const { return node_.written_by(writer, o_.sim_pid); }
+  /// What discovery knows of airspace_sim: where a missing sweep got stuck.
+  std::string simulator_state() const {
+    const wire::PeerState s = node_.peer_state("airspace_sim");
+    if (s == wire::PeerState::kDiscovered && node_.options().security.enabled()) return "discovered, its handshake not completed";
+    return wire::describe(s);
+  }
 
   /// `run_over`: the simulator has finished (and is being stopped), so
   /// nobody needs the instance's end, and waiting for its acknowledgement

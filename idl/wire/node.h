@@ -217,6 +217,8 @@ class Node final {
   /// DDS-Security: failed authentications so far, and of how many distinct participants.
   long peers_unauthenticated() const { return peer_log_->unauthenticated(); }
   long peers_unauthenticated_distinct() const { return peer_log_->unauthenticated_participants(); }
+  /// How far discovery got with the peers named `name` (PeerLog::state_of).
+  PeerState peer_state(const std::string& name) const { return peer_log_->state_of(name); }
   const NodeOptions& options() const { return options_; }
 
  private:

@@ -22,15 +22,16 @@ void PeerLog::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant
       ++answers_held_;
       std::this_thread::sleep_for(answer_delay_);
     }
+    const std::lock_guard<std::mutex> lock(mutex_);
+    live_names_[info.info.m_guid.guidPrefix] = info.info.m_participantName.c_str();
     for (const auto& p : info.info.identity_token_.properties()) {
-      if (p.name() == "dds.cert.sn") {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        subjects_[info.info.m_guid.guidPrefix] = p.value();
-      }
+      if (p.name() == "dds.cert.sn") subjects_[info.info.m_guid.guidPrefix] = p.value();
     }
   } else if (info.status == Info::REMOVED_PARTICIPANT || info.status == Info::DROPPED_PARTICIPANT) {
     const std::lock_guard<std::mutex> lock(mutex_);
     subjects_.erase(info.info.m_guid.guidPrefix);
+    live_names_.erase(info.info.m_guid.guidPrefix);
+    authenticated_.erase(info.info.m_guid.guidPrefix);
   }
   if (info.status == Info::DROPPED_PARTICIPANT) {
     ++dropped_;
@@ -82,10 +83,32 @@ void PeerLog::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* 
 
 void PeerLog::onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant* /*participant*/,
                                           eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    // Erased with the peer's removal; bounded like the failures below.
+    if (authenticated_.size() < 100000) authenticated_.insert(info.guid.guidPrefix);
+    return;
+  }
   if (info.status != eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
   ++unauthenticated_;
   const std::lock_guard<std::mutex> lock(mutex_);
   if (unauthenticated_peers_.size() < 100000) unauthenticated_peers_.insert(info.guid.guidPrefix);  // bounded
+}
+
+PeerState PeerLog::state_of(const std::string& name) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  PeerState best = PeerState::kNotDiscovered;
+  for (const auto& [prefix, peer] : live_names_) {
+    if (peer != name) continue;
+    if (authenticated_.contains(prefix)) return PeerState::kAuthenticated;
+    best = PeerState::kDiscovered;
+  }
+  return best;
+}
+
+const char* describe(PeerState s) {
+  static constexpr const char* kNames[] = {"not discovered", "discovered", "authenticated"};  // PeerState's order
+  return kNames[static_cast<int>(s)];
 }
 
 long PeerLog::unauthenticated_participants() const {

@@ -29,6 +29,12 @@ namespace atc::wire {
 
 enum class PeerEvent { kDropped, kFoundAgain };
 
+/// How far this participant got with the peers of one name, the most
+/// advanced of them: what an agent that heard nothing from the simulator
+/// says of it.
+enum class PeerState { kNotDiscovered, kDiscovered, kAuthenticated };
+const char* describe(PeerState s);
+
 class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   /// Called on a Fast DDS thread with the event and the peer's "name (pid P)".
@@ -57,6 +63,10 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   /// (its identity token's dds.cert.sn; a participant is discovered only
   /// once authenticated); nullopt if unknown or plain DDS.
   std::optional<std::string> participant_subject(const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const;
+  /// The live peers named `name` (the participant name, e.g. "airspace_sim"):
+  /// none discovered, discovered (with DDS-Security: its handshake not
+  /// completed), or authenticated.
+  PeerState state_of(const std::string& name) const;
   /// Failed authentications so far (Fast DDS retries a handshake every second or so).
   long unauthenticated() const { return unauthenticated_.load(); }
   /// Distinct remote participants whose authentication failed so far.
@@ -99,6 +109,10 @@ class PeerLog final : public eprosima::fastdds::dds::DomainParticipantListener {
   std::map<eprosima::fastrtps::rtps::GUID_t, std::vector<std::string>> writer_partitions_;  // guarded by mutex_
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> subjects_;                   // guarded by mutex_
   std::set<eprosima::fastrtps::rtps::GuidPrefix_t> unauthenticated_peers_;                   // guarded by mutex_
+  /// Live peers (discovered, not yet removed or dropped): a name each, and
+  /// those authenticated (both erased when a peer is removed or dropped).
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> live_names_;                 // guarded by mutex_
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> authenticated_;                           // guarded by mutex_
 };
 
 /// A sink for the simulator and the supervisor: logs peers found again as

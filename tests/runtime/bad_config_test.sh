@@ -93,9 +93,9 @@ for exe in "$SUPERVISOR" "$SIM" "$AGENT" "$RUNNER" "$BUILD/doda/atc_train"; do
 done
 # An agent that receives no sweep (here: no simulator at all) leaves with
 # exit 4, for the supervisor to start a replacement, instead of waiting out
-# its aircraft's start timeout.
+# its aircraft's start timeout, and says how far it got with the simulator.
 "$AGENT" --aircraft-id 3 --run-id 1 --case B --policy hold --domain 105 --first-sweep-timeout 1 >"$TMP/agent.out" 2>&1; code=$?
-[ "$code" -eq 4 ] && grep -q "no radar sweep from the simulator within 1.* matched with 0 writers" "$TMP/agent.out" \
+[ "$code" -eq 4 ] && grep -q "no radar sweep from the simulator within 1.* matched with 0 writers.*the simulator's participant: not discovered)" "$TMP/agent.out" \
   && ok "agent without sweeps: exit 4, $(grep -o 'no radar sweep.*' "$TMP/agent.out" | cut -c1-80)" \
   || { fail "agent without sweeps: exit $code"; cat "$TMP/agent.out"; }
 finish

@@ -44,6 +44,27 @@ TEST(PeerLog, APeerDroppedAndDiscoveredAgainIsFoundAgain) {
   EXPECT_EQ(again[0], "aircraft_agent_3 (pid 77)");
 }
 
+TEST(PeerLog, TellsHowFarDiscoveryGotWithThePeersOfAName) {
+  // What an agent that heard no sweep says of the simulator.
+  PeerLog log({});
+  EXPECT_EQ(log.state_of("airspace_sim"), PeerState::kNotDiscovered);
+  tell(log, "aircraft_agent_1", 41, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  EXPECT_EQ(log.state_of("airspace_sim"), PeerState::kNotDiscovered);
+  tell(log, "airspace_sim", 42, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  EXPECT_EQ(log.state_of("airspace_sim"), PeerState::kDiscovered);
+  eprosima::fastrtps::rtps::ParticipantAuthenticationInfo auth;
+  auth.guid.guidPrefix.value[4] = 42;
+  auth.status = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT;
+  log.onParticipantAuthentication(nullptr, std::move(auth));
+  EXPECT_EQ(log.state_of("airspace_sim"), PeerState::kAuthenticated);
+  EXPECT_STREQ(describe(log.state_of("airspace_sim")), "authenticated");
+  tell(log, "airspace_sim", 42, ParticipantDiscoveryInfo::DROPPED_PARTICIPANT);
+  EXPECT_EQ(log.state_of("airspace_sim"), PeerState::kNotDiscovered);
+  // A new one, discovered again: not authenticated until it says so.
+  tell(log, "airspace_sim", 42, ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT);
+  EXPECT_EQ(log.state_of("airspace_sim"), PeerState::kDiscovered);
+}
+
 TEST(PeerLog, OnlyTheLastThousandDropsAreRemembered) {
   PeerLog log({});
   // 1500 agents come and go, as in a few minutes of a soak.
