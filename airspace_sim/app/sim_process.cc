@@ -367,7 +367,7 @@ class SimProcess {
   const std::atomic<bool>& stop_;
   std::shared_ptr<const Sector> sector_;
   World world_;
-  Clock::time_point created_ = Clock::now();  // before the participant: its holds' budget counts from here
+  Clock::time_point created_ = Clock::now();  // before the participant, so lifetime_s spans its hold budget's refills
   wire::Node node_;
   wire::Writer<msg::RadarSweep> sweeps_;       // to the agents
   wire::Writer<msg::AircraftState> states_;    // the same reports by aircraft, to observers

@@ -26,6 +26,10 @@ int claim_one(std::uint16_t port) {
     ::close(fd);
     return -1;
   }
+  // A name, not a mailbox: anyone on the host may address it, so it
+  // receives nothing (a sender gets EPIPE) instead of queueing what
+  // nobody reads.
+  ::shutdown(fd, SHUT_RD);
   return fd;
 }
 

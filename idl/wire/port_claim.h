@@ -19,6 +19,11 @@
 /// by SIGKILL), and it leaves no file behind. Abstract sockets belong to the
 /// network namespace, as the UDP ports do. Processes of other programs do
 /// not take claims; the bind test of the ports (node.cc) covers them.
+///
+/// Who may send to a claim: nobody. Its socket is shut for reading, so a
+/// datagram sent to the name is refused (EPIPE), never queued. A local
+/// process that takes the names first only denies those ids, as binding the
+/// UDP ports would: the id search goes on to the next.
 
 #include <cstdint>
 #include <optional>

@@ -8,9 +8,13 @@
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
+#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstddef>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -137,6 +141,16 @@ TEST(PortClaim, IsExclusiveAllOrNoneAndEndsWithItsHolder) {
   // All or none: 31002 stays free when 31001 cannot be had.
   EXPECT_FALSE(wire::PortClaim::try_claim(std::vector<std::uint16_t>{31002, 31001}).has_value());
   EXPECT_TRUE(wire::PortClaim::try_claim(std::vector<std::uint16_t>{31002}).has_value());
+  // Nobody may send to a claim: a local process addressing the name is refused.
+  const int sender = ::socket(AF_UNIX, SOCK_DGRAM, 0);
+  sockaddr_un to{};
+  to.sun_family = AF_UNIX;
+  const int n = std::snprintf(to.sun_path + 1, sizeof to.sun_path - 1, "atc-udp-port-%u", 31000u);
+  const auto len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + static_cast<std::size_t>(n));
+  errno = 0;
+  EXPECT_EQ(::sendto(sender, "x", 1, 0, reinterpret_cast<const sockaddr*>(&to), len), -1);
+  EXPECT_EQ(errno, EPIPE);
+  ::close(sender);
   first.reset();
   EXPECT_TRUE(wire::PortClaim::try_claim(pair).has_value());
   // Another process's claim, released by the kernel when SIGKILL ends it.

@@ -96,7 +96,8 @@ holds=$(grep -o "holds forced [0-9]*" "$TMP/secure/logs/sim_0000.log" | grep -o 
 # identity) at the simulator's and the supervisor's discovery ports during
 # a secure run: each is a new participant to Fast DDS before any handshake,
 # and the 2 ms answer hold (idl/wire/peer_log.h) must stay within its bound
-# (50, then 10% of the time) instead of sleeping 2 ms for every one.
+# (kHoldBurst: 50 holds, then kHoldShare: 10% of the time; the figures
+# below mirror them) instead of sleeping 2 ms for every one.
 "$SUPERVISOR" --case B --policy da+do --sims 1 --seed 3 --domain $DOMAIN --secure "$KS" --sim-stats --out "$TMP/flood" --quiet \
   >"$TMP/flood.out" 2>&1 &
 SUP=$!

@@ -66,8 +66,8 @@ def main() -> int:
     sink = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     sink.bind(("127.0.0.1", 0))
     sink_port = sink.getsockname()[1]
-    # Vendor bytes first, then a tag and a counter: distinct from any real
-    # participant's prefix (Fast DDS: host id, pid, random bytes).
+    # Two fixed bytes, this process's pid and a counter: unlike any real
+    # participant's prefix (Fast DDS 2.9: vendor 01.0f, host id, pid, random).
     tag = os.getpid().to_bytes(4, "little")
     sent = answers = 0
     start = time.monotonic()
